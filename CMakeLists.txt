@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK package looks for MPI::MPI_C.
+project(diaphane VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DIAPHANE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DIAPHANE_BUILD_TESTS "Build the test suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DiaphaneFlags)
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(DIAPHANE_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+find_package(nlohmann_json REQUIRED)
+
+add_executable(diaphane-cli
+    cli/Args.cpp
+    cli/InfoCommand.cpp
+    cli/RenderCommand.cpp
+    cli/SceneSource.cpp
+    cli/main.cpp
+)
+target_link_libraries(diaphane-cli PRIVATE diaphane_core nlohmann_json::nlohmann_json
+                      diaphane_warnings)
+target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,51 @@
+#include <chrono>
+#include <cstdio>
+
+#include "Commands.h"
+#include "SceneSource.h"
+#include "core/CpuRayCaster.h"
+#include "core/Error.h"
+
+namespace diaphane::cli {
+
+int runRender(const ArgList& argv) {
+    std::set<std::string> valued = {"method",  "size",      "out",  "threads",
+                                    "azimuth", "elevation", "step", "exposure"};
+    std::set<std::string> flags = {"no-jitter", "no-skipping"};
+    valued.insert(kSceneValued.begin(), kSceneValued.end());
+    flags.insert(kSceneFlags.begin(), kSceneFlags.end());
+    const Args args(argv, valued, flags);
+
+    const auto out = args.get("out");
+    if (!out) throw UsageError("render needs --out FILE.png");
+    RenderSettings settings;
+    const std::string methodText = args.getOr("method", "phong");
+    const auto method = methodFromName(methodText);
+    if (!method) {
+        throw UsageError("unknown method '" + methodText + "' (expected unlit, phong or shadow)");
+    }
+    settings.method = *method;
+    settings.threads = args.getInt("threads", 0, 0, 1024);
+    settings.stepFactor = args.getDouble("step", settings.stepFactor, 0.01, 4.0);
+    settings.jitter = !args.flag("no-jitter");
+    settings.emptySpaceSkipping = !args.flag("no-skipping");
+    const glm::ivec2 size = args.getSize("size", {512, 512});
+    ToneMapping tone;
+    tone.exposure = float(args.getDouble("exposure", 1.0, 0.0, 1e6));
+
+    Scene scene = loadScene(args);
+    scene.camera.orbit(args.getDouble("azimuth", 0.0, -3600.0, 3600.0),
+                       args.getDouble("elevation", 0.0, -90.0, 90.0));
+    const auto start = std::chrono::steady_clock::now();
+    const CpuRayCaster caster(scene);
+    const Image image = caster.render(scene.camera, size.x, size.y, settings);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    writePng(*out, image, tone);
+    std::printf("%s\n", out->c_str());
+    std::fprintf(stderr, "rendered %dx%d with %s in %.0f ms\n", size.x, size.y,
+                 std::string(methodName(settings.method)).c_str(), ms);
+    return 0;
+}
+
+}  // namespace diaphane::cli

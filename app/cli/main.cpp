@@ -1,0 +1,56 @@
+// diaphane-cli: headless rendering, inspection and benchmarks.
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "Args.h"
+#include "Commands.h"
+#include "core/Error.h"
+
+namespace {
+
+void printUsage(FILE* to) {
+    std::fprintf(to,
+                 "usage: diaphane-cli COMMAND [OPTIONS]\n"
+                 "  --version                 print the version\n"
+                 "  render  --phantom NAME [--color] --method unlit|phong|shadow --size WxH\n"
+                 "          --out FILE.png [--threads N] [--azimuth DEG] [--elevation DEG]\n"
+                 "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
+                 "  info    --phantom NAME [--color] [--json]\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace diaphane::cli;
+    if (argc < 2) {
+        printUsage(stderr);
+        return 2;
+    }
+    const std::string command = argv[1];
+    const ArgList args(argv + 2, argv + argc);
+    try {
+        if (command == "--version" || command == "version") {
+            std::printf("diaphane-cli %s\n", DIAPHANE_VERSION);
+            return 0;
+        }
+        if (command == "--help" || command == "help" || command == "-h") {
+            printUsage(stdout);
+            return 0;
+        }
+        if (command == "render") return runRender(args);
+        if (command == "info") return runInfo(args);
+        throw UsageError("unknown command '" + command + "' (try --help)");
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "diaphane-cli: error: %s\n", e.what());
+        return 2;
+    } catch (const diaphane::Error& e) {
+        std::fprintf(stderr, "diaphane-cli: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "diaphane-cli: internal error: %s\n", e.what());
+        return 3;
+    }
+}

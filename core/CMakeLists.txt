@@ -1,0 +1,26 @@
+# diaphane_core: volume model, classification, CPU renderers. Standard library, GLM and libpng
+# only: no Qt, OpenGL or VTK (tests/core_layering checks it).
+add_library(diaphane_core STATIC
+    src/BlockGrid.cpp
+    src/Camera.cpp
+    src/Classification.cpp
+    src/CpuRayCaster.cpp
+    src/Histogram.cpp
+    src/Image.cpp
+    src/Light.cpp
+    src/Material.cpp
+    src/Parallel.cpp
+    src/Phantoms.cpp
+    src/RenderSettings.cpp
+    src/ScalarType.cpp
+    src/Scene.cpp
+    src/TransferFunction.cpp
+    src/Volume.cpp
+    src/VolumeSampler.cpp
+)
+target_include_directories(diaphane_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(diaphane_core
+    PUBLIC glm::glm Threads::Threads
+    PRIVATE PNG::PNG diaphane_warnings
+)
+target_link_libraries(diaphane_core PUBLIC diaphane_sanitizers)

@@ -1,0 +1,79 @@
+#pragma once
+// Turns a scalar into optical properties: the transfer function and the materials combined into
+// one lookup table, shared by every CPU renderer (METHOD.md §7).
+//
+//   membership w_m(s), normalized  ŵ_m = w_m / max(1, Σ w)
+//   opacity   α(s) = TF.opacity(s) · Σ ŵ_m α_m                 (per reference step)
+//   colour    c(s) = TF.colour(s) ⊙ Σ ŵ_m α_m c_m ρ_m / Σ ŵ_m α_m   (scattering albedo, linear RGB)
+//   extinction σ_t(s) = -ln(1 - α(s)) / ds_ref,  α clamped below 1
+// With no materials an implicit one (everything, opacity 1, white, albedo 1) stands in, so the
+// transfer function alone decides. For colour data c is further multiplied by the data colour.
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "core/Material.h"
+#include "core/TransferFunction.h"
+
+namespace diaphane {
+
+struct Optics {
+    float sigmaT = 0.0f;    ///< extinction per millimetre
+    glm::vec3 color{0.0f};  ///< scattering albedo (linear RGB), before the data colour
+    int material = -1;      ///< dominant material, -1 when none
+};
+
+class Classification {
+public:
+    static constexpr int kTableSize = 4096;
+    static constexpr float kMaxOpacity = 1.0f - 1e-6f;
+
+    Classification() = default;
+    /// scalarRange: the data's range, which the table spans. referenceStepMm: ds_ref.
+    Classification(const TransferFunction& tf, const std::vector<Material>& materials,
+                   glm::dvec2 scalarRange, double referenceStepMm);
+
+    /// Exact evaluation (no table): for tests and for building the table.
+    Optics evaluate(double scalar) const;
+    /// Table lookup with linear interpolation of σ_t and colour; nearest material.
+    Optics lookup(float scalar) const {
+        float x = (scalar - lower_) * invStep_;
+        x = x < 0.0f ? 0.0f : (x > float(kTableSize - 1) ? float(kTableSize - 1) : x);
+        if (x != x) x = 0.0f;  // NaN voxels classify as the lowest scalar
+        const int i = int(x);
+        const int j = i + 1 < kTableSize ? i + 1 : i;
+        const float f = x - float(i);
+        const Entry& a = table_[i];
+        const Entry& b = table_[j];
+        Optics o;
+        o.sigmaT = a.sigmaT + f * (b.sigmaT - a.sigmaT);
+        o.color = a.color + f * (b.color - a.color);
+        o.material = f < 0.5f ? a.material : b.material;
+        return o;
+    }
+    /// Largest σ_t the table takes for scalars in [lo, hi] (conservative: whole entries).
+    float maxSigmaT(float lo, float hi) const;
+
+    double referenceStepMm() const { return referenceStep_; }
+    const std::vector<Material>& materials() const { return materials_; }
+    /// Opacity of a step of ds millimetres: 1 - exp(-σ_t ds).
+    static float opacityOfStep(float sigmaT, float dsMm);
+    /// σ_t of an opacity per reference step.
+    static float sigmaTFromOpacity(float opacity, double referenceStepMm);
+
+private:
+    struct Entry {
+        float sigmaT;
+        glm::vec3 color;
+        int material;
+    };
+    TransferFunction tf_;
+    std::vector<Material> materials_;
+    double referenceStep_ = 1.0;
+    float lower_ = 0.0f;
+    float invStep_ = 1.0f;
+    double tableStep_ = 1.0;
+    std::vector<Entry> table_;
+};
+
+}  // namespace diaphane

@@ -1,0 +1,27 @@
+#pragma once
+// A material: a named scalar interval with soft edges and the optics the renderers share
+// (METHOD.md §7), plus the parameters of its scatterer templates.
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+
+namespace diaphane {
+
+struct Material {
+    std::string name;
+    double lower = 0.0;  ///< nominal interval, scalar units; membership is 1/2 at the ends
+    double upper = 1.0;
+    double edge = 0.0;      ///< width of the linear ramp centred on each end (0: hard edge)
+    float opacity = 0.5f;   ///< per reference step, 0..1
+    glm::vec3 color{1.0f};  ///< linear RGB; for colour data a tint multiplying the data colour
+    float albedo = 0.9f;    ///< single-scattering albedo (scattering / extinction)
+    float refractiveIndex = 1.4f;
+    bool visible = true;
+
+    /// Membership of a scalar in [0, 1].
+    float membership(double scalar) const;
+    bool operator==(const Material&) const = default;
+};
+
+}  // namespace diaphane

@@ -1,0 +1,93 @@
+#pragma once
+// The renderers' fast view of a volume: scalars as float and, for colour data, linear RGB, with
+// inline trilinear sampling at continuous voxel coordinates (voxel centres at integers, clamped
+// at the edges). Built once per volume; Volume itself stays in its storage type.
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "core/Volume.h"
+
+namespace diaphane {
+
+class VolumeSampler {
+public:
+    VolumeSampler() = default;
+    explicit VolumeSampler(const Volume& volume);
+
+    glm::ivec3 dims() const { return dims_; }
+    bool hasColor() const { return !color_.empty(); }
+    glm::dvec3 spacing() const { return spacing_; }
+
+    float scalar(glm::vec3 v) const {
+        Weights w = weights(v);
+        const float* s = scalars_.data();
+        float r = 0.0f;
+        for (int n = 0; n < 8; ++n) r += w.w[n] * s[w.idx[n]];
+        return r;
+    }
+    /// Linear RGB colour of the data, 0..1 (white for scalar data).
+    glm::vec3 color(glm::vec3 v) const {
+        if (color_.empty()) return glm::vec3(1.0f);
+        Weights w = weights(v);
+        glm::vec3 r(0.0f);
+        for (int n = 0; n < 8; ++n) r += w.w[n] * color_[w.idx[n]];
+        return r;
+    }
+    /// Scalar gradient per millimetre along the voxel axes (central differences one voxel apart).
+    glm::vec3 gradient(glm::vec3 v) const {
+        glm::vec3 g(0.0f);
+        for (int a = 0; a < 3; ++a) {
+            if (dims_[a] < 2) continue;
+            glm::vec3 lo = v, hi = v;
+            lo[a] -= 1.0f;
+            hi[a] += 1.0f;
+            g[a] = (scalar(hi) - scalar(lo)) * invTwoSpacing_[a];
+        }
+        return g;
+    }
+    float voxelScalar(int i, int j, int k) const {
+        return scalars_[(std::size_t(k) * dims_.y + j) * dims_.x + i];
+    }
+
+private:
+    struct Weights {
+        std::size_t idx[8];
+        float w[8];
+    };
+    Weights weights(glm::vec3 v) const {
+        Weights r;
+        int i0[3], i1[3];
+        float f[3];
+        for (int a = 0; a < 3; ++a) {
+            float x = v[a] < 0.0f ? 0.0f : (v[a] > maxIndex_[a] ? maxIndex_[a] : v[a]);
+            if (x != x) x = 0.0f;
+            int lo = int(x);
+            if (lo > dims_[a] - 1) lo = dims_[a] - 1;
+            i0[a] = lo;
+            i1[a] = lo + 1 < dims_[a] ? lo + 1 : lo;
+            f[a] = x - float(lo);
+        }
+        const std::size_t sx = 1, sy = std::size_t(dims_.x), sz = std::size_t(dims_.x) * dims_.y;
+        int n = 0;
+        for (int dz = 0; dz < 2; ++dz)
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    r.idx[n] = (dx ? i1[0] : i0[0]) * sx + (dy ? i1[1] : i0[1]) * sy +
+                               (dz ? i1[2] : i0[2]) * sz;
+                    r.w[n] =
+                        (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+                    ++n;
+                }
+        return r;
+    }
+
+    glm::ivec3 dims_{0};
+    glm::vec3 maxIndex_{0.0f};
+    glm::dvec3 spacing_{1.0};
+    glm::vec3 invTwoSpacing_{0.5f};
+    std::vector<float> scalars_;
+    std::vector<glm::vec3> color_;
+};
+
+}  // namespace diaphane

@@ -1,0 +1,231 @@
+#include "core/CpuRayCaster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/Parallel.h"
+
+namespace diaphane {
+namespace {
+
+constexpr int kTileSize = 16;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Per-pixel jitter in [0, 1): a hash of the pixel, so it does not depend on the schedule.
+float pixelJitter(int x, int y) {
+    std::uint32_t h = std::uint32_t(x) * 0x8da6b343U ^ std::uint32_t(y) * 0xd8163841U;
+    h ^= h >> 16;
+    h *= 0x7feb352dU;
+    h ^= h >> 15;
+    h *= 0x846ca68bU;
+    h ^= h >> 16;
+    return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+float smoothstep(float a, float b, float x) {
+    const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+}
+
+// Ray parameter interval inside the box [lo, hi] (slab method); false when it misses.
+bool clipToBox(glm::dvec3 o, glm::dvec3 d, glm::dvec3 lo, glm::dvec3 hi, double& t0, double& t1) {
+    t0 = 0.0;
+    t1 = kInf;
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < lo[a] || o[a] > hi[a]) return false;
+            continue;
+        }
+        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    return t0 < t1;
+}
+
+}  // namespace
+
+CpuRayCaster::CpuRayCaster(const Scene& scene)
+    : volume_(scene.volume),
+      sampler_(*scene.volume),
+      blocks_(sampler_),
+      lighting_(scene.lighting),
+      referenceStep_(scene.referenceStepMm()),
+      voxelFromWorld_(scene.volume->voxelFromWorld()) {
+    worldFromVoxelLinear_ = glm::dmat3(scene.volume->worldFromVoxel());
+    setClassification(scene.transferFunction, scene.materials);
+}
+
+void CpuRayCaster::setClassification(const TransferFunction& tf,
+                                     const std::vector<Material>& materials) {
+    classification_ = Classification(tf, materials, volume_->valueRange(), referenceStep_);
+    blockVisible_ = blocks_.visibility(classification_);
+}
+
+bool CpuRayCaster::clip(glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) const {
+    return clipToBox(o, d, glm::dvec3(-0.5), glm::dvec3(sampler_.dims()) - 0.5, t0, t1);
+}
+
+float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
+    const glm::dvec3 dirWorld = light.toLight(world);
+    const glm::dvec3 o = glm::dvec3(voxelFromWorld_ * glm::dvec4(world, 1.0));
+    const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * dirWorld;
+    double t0, t1;
+    if (!clip(o, d, t0, t1)) return 1.0f;
+    t1 = std::min(t1, light.distanceFrom(world));
+    // Optical depth by the midpoint rule over steps of ds; stop once the light is gone.
+    double tau = 0.0;
+    for (double a = t0; a < t1 && tau < 20.0; a += ds) {
+        const double b = std::min(a + ds, t1);
+        const glm::vec3 p(o + (0.5 * (a + b)) * d);
+        tau += double(classification_.lookup(sampler_.scalar(p)).sigmaT) * (b - a);
+    }
+    return float(std::exp(-tau));
+}
+
+float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const {
+    // The sampler's gradient is per mm along the voxel axes; worldFromVoxelLinear_ is
+    // direction * diag(spacing), so dividing by the spacing first leaves the rotation alone.
+    const glm::dvec3 g = worldFromVoxelLinear_ *
+                         (glm::dvec3(sampler_.gradient(voxel)) / glm::dvec3(sampler_.spacing()));
+    const double mag = glm::length(g);
+    const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, float(mag));
+    if (w <= 0.0f) return 1.0f;
+    glm::dvec3 n = -g / mag;
+    if (glm::dot(n, toEye) < 0.0) n = -n;
+    const double diffuse = std::max(0.0, glm::dot(n, toLight));
+    const glm::dvec3 h = glm::normalize(toLight + toEye);
+    const double spec = std::pow(std::max(0.0, glm::dot(n, h)), double(raycast::kPhongShininess));
+    const float s = float(raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec);
+    return (1.0f - w) + w * s;
+}
+
+glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
+                              const RenderSettings& s) const {
+    glm::vec3 L = lighting_.ambient;
+    for (const Light& light : lighting_.lights) {
+        float S = 1.0f;
+        switch (method) {
+            case Method::Unlit:
+                break;
+            case Method::Phong:
+                S = phong(voxel, light.toLight(world), toEye);
+                break;
+            case Method::Shadow:
+                S = transmittanceToLight(world, light, s.shadowStepFactor * referenceStep_);
+                break;
+        }
+        L += light.radianceAt(world) * S;
+    }
+    return L;
+}
+
+CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
+                                              const RenderSettings& s) const {
+    RayResult r{glm::vec4(0.0f), 0, 0};
+    const glm::dvec3 o = glm::dvec3(voxelFromWorld_ * glm::dvec4(ray.origin, 1.0));
+    const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * ray.direction;
+    double t0, t1;
+    if (!clip(o, d, t0, t1)) return r;
+    const double ds = s.stepFactor * referenceStep_;
+    const glm::ivec3 dims = sampler_.dims();
+    const int bs = blocks_.blockSize();
+    const glm::ivec3 bdims = blocks_.blockDims();
+    const glm::dvec3 toEye = -ray.direction;
+
+    // Double accumulators: thousands of tiny steps must still give exp(-sigma_t L) to 1e-6.
+    glm::dvec3 C(0.0);
+    double T = 1.0;
+    // Segments between lattice points t0 + (jitter + n) ds, each sampled at its midpoint and
+    // weighted by its own length, so a homogeneous medium gives exactly exp(-sigma_t L).
+    double a = t0;
+    double next = t0 + double(jitter) * ds;
+    if (next <= t0) next = t0 + ds;
+    while (a < t1) {
+        const double b = std::min(next, t1);
+        const double tm = 0.5 * (a + b);
+        const glm::dvec3 p = o + tm * d;
+        if (s.emptySpaceSkipping) {
+            glm::ivec3 block;
+            for (int ax = 0; ax < 3; ++ax) {
+                const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
+                block[ax] = std::min(cell / bs, bdims[ax] - 1);
+            }
+            if (!blockVisible_[std::size_t(blocks_.blockIndex(block))]) {
+                double tExit = t1;
+                for (int ax = 0; ax < 3; ++ax) {
+                    if (d[ax] == 0.0) continue;
+                    const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
+                    const double hi =
+                        block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
+                    const double face = d[ax] > 0.0 ? hi : lo;
+                    if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
+                }
+                ++r.skipped;
+                // Jump to the last lattice point before the block's exit; the segment that
+                // crosses the exit is sampled as usual, so skipping never changes the image.
+                if (tExit > next) {
+                    const double n = std::floor((tExit - next) / ds);
+                    a = next + n * ds;
+                    next = a + ds;
+                } else {
+                    a = b;
+                    next += ds;
+                }
+                continue;
+            }
+        }
+        const glm::vec3 pv(p);
+        const Optics optics = classification_.lookup(sampler_.scalar(pv));
+        ++r.samples;
+        if (optics.sigmaT > 0.0f) {
+            const double x = double(optics.sigmaT) * (b - a);
+            const double alpha = -std::expm1(-x);
+            glm::vec3 c = optics.color;
+            if (sampler_.hasColor()) c *= sampler_.color(pv);
+            const glm::dvec3 world = ray.origin + tm * ray.direction;
+            const glm::vec3 L = shade(s.method, pv, world, toEye, s);
+            C += (T * alpha) * glm::dvec3(c * L);
+            T *= std::exp(-x);
+            if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
+        }
+        a = b;
+        next += ds;
+    }
+    r.rgba = glm::vec4(glm::vec3(C), float(1.0 - T));
+    return r;
+}
+
+Image CpuRayCaster::render(const Camera& camera, int width, int height,
+                           const RenderSettings& settings, RayCastStats* stats) const {
+    Image image(width, height);
+    const int tilesX = (width + kTileSize - 1) / kTileSize;
+    const int tilesY = (height + kTileSize - 1) / kTileSize;
+    std::vector<RayCastStats> tileStats(std::size_t(tilesX) * tilesY);
+    parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
+        const int tx = tile % tilesX, ty = tile / tilesX;
+        RayCastStats& st = tileStats[std::size_t(tile)];
+        for (int y = ty * kTileSize; y < std::min(height, (ty + 1) * kTileSize); ++y) {
+            for (int x = tx * kTileSize; x < std::min(width, (tx + 1) * kTileSize); ++x) {
+                const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
+                const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
+                const RayResult res = castRay(ray, j, settings);
+                image.at(x, y) = res.rgba;
+                st.samples += res.samples;
+                st.skippedBlocks += res.skipped;
+            }
+        }
+    });
+    if (stats) {
+        *stats = {};
+        for (const auto& t : tileStats) {
+            stats->samples += t.samples;
+            stats->skippedBlocks += t.skippedBlocks;
+        }
+    }
+    return image;
+}
+
+}  // namespace diaphane

@@ -1,0 +1,24 @@
+#include "core/RenderSettings.h"
+
+namespace diaphane {
+
+std::string_view methodName(Method m) {
+    switch (m) {
+        case Method::Unlit:
+            return "unlit";
+        case Method::Phong:
+            return "phong";
+        case Method::Shadow:
+            return "shadow";
+    }
+    return "unlit";
+}
+
+std::optional<Method> methodFromName(std::string_view name) {
+    for (Method m : {Method::Unlit, Method::Phong, Method::Shadow}) {
+        if (methodName(m) == name) return m;
+    }
+    return std::nullopt;
+}
+
+}  // namespace diaphane

@@ -1,0 +1,36 @@
+include(GoogleTest)
+
+# Where tests find the real data corpora (../shared/data next to the checkout by default).
+set(DIAPHANE_TEST_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
+get_filename_component(DIAPHANE_TEST_DATA_DEFAULT "${DIAPHANE_TEST_DATA_DEFAULT}" ABSOLUTE)
+
+add_library(diaphane_test_support STATIC support/TestSupport.cpp)
+target_include_directories(diaphane_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(diaphane_test_support PUBLIC diaphane_core GTest::gtest diaphane_warnings)
+target_compile_definitions(diaphane_test_support PUBLIC
+    DIAPHANE_TEST_DATA_DEFAULT="${DIAPHANE_TEST_DATA_DEFAULT}"
+    DIAPHANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(core_tests
+    core/ClassificationTest.cpp
+    core/ImageTest.cpp
+    core/PhantomTest.cpp
+    core/RayCasterTest.cpp
+    core/VolumeTest.cpp
+)
+target_link_libraries(core_tests PRIVATE diaphane_test_support GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+if(TARGET diaphane-cli)
+    add_executable(cli_tests cli/CliTest.cpp)
+    target_link_libraries(cli_tests PRIVATE diaphane_test_support GTest::gtest_main)
+    target_compile_definitions(cli_tests PRIVATE DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>"
+        DIAPHANE_VERSION_FOR_TEST="${PROJECT_VERSION}")
+    add_dependencies(cli_tests diaphane-cli)
+    gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+endif()
+
+# core/ stays free of Qt, OpenGL and VTK (its io/ readers aside).
+add_test(NAME core_layering
+    COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
+set_tests_properties(core_layering PROPERTIES LABELS core)

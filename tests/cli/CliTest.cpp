@@ -1,0 +1,99 @@
+// diaphane-cli as a user runs it: exit codes, one-line errors, files written.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/Image.h"
+#include "support/TestSupport.h"
+
+namespace {
+
+struct Result {
+    int exitCode;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(DIAPHANE_CLI) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    Result r{-1, {}};
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
+    const int status = pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+int lineCount(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+TEST(Cli, PrintsItsVersion) {
+    const Result r = run("--version");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.output, "diaphane-cli " DIAPHANE_VERSION_FOR_TEST "\n");
+}
+
+TEST(Cli, BadArgumentsGiveOneLineAndANonZeroExit) {
+    const struct {
+        const char* args;
+        const char* message;
+    } cases[] = {
+        {"render --phantom head --method bogus --out x.png", "unknown method 'bogus'"},
+        {"render --phantom head", "render needs --out"},
+        {"render --phantom head --out x.png --size 12by3", "expects WxH"},
+        {"render --phantom head --out x.png --threads -2", "--threads must be between"},
+        {"render --phantom head --out x.png --bogus", "unknown option --bogus"},
+        {"render --phantom head --out", "needs a value"},
+        {"info", "no data given"},
+        {"frobnicate", "unknown command 'frobnicate'"},
+    };
+    for (const auto& c : cases) {
+        const Result r = run(c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.args;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;
+        EXPECT_EQ(lineCount(r.output), 1) << r.output;
+    }
+    const Result r = run("info --phantom foot");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("unknown phantom 'foot'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, InfoJsonHasTheDocumentedKeys) {
+    const Result r = run("info --phantom hand --color --json");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* key : {"\"dims\"", "\"spacing\"", "\"type\": \"rgb8\"", "\"range\""}) {
+        EXPECT_NE(r.output.find(key), std::string::npos) << key << " in " << r.output;
+    }
+}
+
+TEST(Cli, RenderWritesAPngOfTheRequestedSize) {
+    const std::string dir = diaphane::test::makeTempDir("cli");
+    const std::string out = dir + "/head.png";
+    const Result r =
+        run("render --phantom head --method phong --size 40x24 --resolution 48 --out " + out +
+            " --azimuth 30 --elevation 10 --threads 2");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find(out), std::string::npos);
+    const diaphane::Rgba8Image img = diaphane::readPng(out);
+    EXPECT_EQ(img.width, 40);
+    EXPECT_EQ(img.height, 24);
+    // Not blank: the head covers the middle.
+    const std::size_t centre = (12 * 40 + 20) * 4;
+    EXPECT_GT(int(img.rgba[centre]) + img.rgba[centre + 1] + img.rgba[centre + 2], 60);
+    const Result bad =
+        run("render --phantom head --size 8x8 --resolution 16 --out " + dir + "/missing/dir/x.png");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("cannot open for writing"), std::string::npos) << bad.output;
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
