@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/Error.h"
 #include "core/Parallel.h"
 
 namespace diaphane {
@@ -116,6 +117,9 @@ glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, 
             case Method::Shadow:
                 S = transmittanceToLight(world, light, s.shadowStepFactor * referenceStep_);
                 break;
+            case Method::Templates:
+            case Method::PathTrace:
+                break;  // rejected in render()
         }
         L += light.radianceAt(world) * S;
     }
@@ -200,6 +204,10 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
 
 Image CpuRayCaster::render(const Camera& camera, int width, int height,
                            const RenderSettings& settings, RayCastStats* stats) const {
+    if (settings.method == Method::PathTrace || settings.method == Method::Templates) {
+        throw Error("the CPU ray caster does not render method '" +
+                    std::string(methodName(settings.method)) + "'");
+    }
     Image image(width, height);
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
