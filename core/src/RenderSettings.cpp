@@ -10,6 +10,10 @@ std::string_view methodName(Method m) {
             return "phong";
         case Method::Shadow:
             return "shadow";
+        case Method::Templates:
+            return "templates";
+        case Method::PathTrace:
+            return "pathtrace";
     }
     return "unlit";
 }
