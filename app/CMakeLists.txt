@@ -5,6 +5,7 @@ add_executable(diaphane-cli
     cli/InfoCommand.cpp
     cli/RenderCommand.cpp
     cli/SceneSource.cpp
+    cli/TemplatesCommand.cpp
     cli/main.cpp
 )
 target_link_libraries(diaphane-cli PRIVATE diaphane_core nlohmann_json::nlohmann_json

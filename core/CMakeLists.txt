@@ -14,6 +14,10 @@ add_library(diaphane_core STATIC
     src/RenderSettings.cpp
     src/ScalarType.cpp
     src/Scene.cpp
+    src/ScatterTemplate.cpp
+    src/TemplateEstimator.cpp
+    src/TemplateGenerator.cpp
+    src/TemplateLibrary.cpp
     src/TransferFunction.cpp
     src/Volume.cpp
     src/VolumeSampler.cpp

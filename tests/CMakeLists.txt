@@ -16,6 +16,8 @@ add_executable(core_tests
     core/ImageTest.cpp
     core/PhantomTest.cpp
     core/RayCasterTest.cpp
+    core/TemplateGeneratorTest.cpp
+    core/TemplateRenderTest.cpp
     core/VolumeTest.cpp
 )
 target_link_libraries(core_tests PRIVATE diaphane_test_support GTest::gtest_main)

@@ -11,5 +11,6 @@ using ArgList = std::vector<std::string>;
 
 int runRender(const ArgList& args);
 int runInfo(const ArgList& args);
+int runTemplates(const ArgList& args);
 
 }  // namespace diaphane::cli

@@ -5,13 +5,28 @@
 #include "SceneSource.h"
 #include "core/CpuRayCaster.h"
 #include "core/Error.h"
+#include "core/Phantoms.h"
 
 namespace diaphane::cli {
 
 int runRender(const ArgList& argv) {
-    std::set<std::string> valued = {"method",  "size",      "out",  "threads",
-                                    "azimuth", "elevation", "step", "exposure"};
-    std::set<std::string> flags = {"no-jitter", "no-skipping"};
+    std::set<std::string> valued = {"method",
+                                    "size",
+                                    "out",
+                                    "threads",
+                                    "azimuth",
+                                    "elevation",
+                                    "step",
+                                    "exposure",
+                                    "light-dir",
+                                    "ambient",
+                                    "thin-part",
+                                    "early-photon",
+                                    "templates-per-sample",
+                                    "template-count",
+                                    "initial-lights",
+                                    "threshold"};
+    std::set<std::string> flags = {"no-jitter", "no-skipping", "packed", "no-boundaries"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
     const Args args(argv, valued, flags);
@@ -22,7 +37,8 @@ int runRender(const ArgList& argv) {
     const std::string methodText = args.getOr("method", "phong");
     const auto method = methodFromName(methodText);
     if (!method) {
-        throw UsageError("unknown method '" + methodText + "' (expected unlit, phong or shadow)");
+        throw UsageError("unknown method '" + methodText +
+                         "' (expected unlit, phong, shadow, templates or pathtrace)");
     }
     settings.method = *method;
     settings.threads = args.getInt("threads", 0, 0, 1024);
@@ -33,7 +49,28 @@ int runRender(const ArgList& argv) {
     ToneMapping tone;
     tone.exposure = float(args.getDouble("exposure", 1.0, 0.0, 1e6));
 
+    settings.thinPartMultiple =
+        float(args.getDouble("thin-part", settings.thinPartMultiple, 1, 64));
+    settings.earlyPhotonThreshold =
+        float(args.getDouble("early-photon", settings.earlyPhotonThreshold, 0.0, 1.0));
+    settings.templatesPerSample =
+        args.getInt("templates-per-sample", settings.templatesPerSample, 1, 64);
+    settings.packedTemplates = args.flag("packed");
+    settings.templateBoundaries = !args.flag("no-boundaries");
+
     Scene scene = loadScene(args);
+    for (Material& m : scene.materials) {
+        m.templates.count = args.getInt("template-count", m.templates.count, 1, 64);
+        m.templates.initialLights = args.getInt("initial-lights", m.templates.initialLights, 1, 64);
+        m.templates.threshold =
+            float(args.getDouble("threshold", m.templates.threshold, 1e-6, 1.0));
+    }
+    if (const auto dir = args.getVec3("light-dir")) {
+        if (glm::length(*dir) <= 0.0) throw UsageError("option --light-dir must not be zero");
+        for (Light& l : scene.lighting.lights) l.direction = glm::normalize(*dir);
+    }
+    scene.lighting.ambient =
+        glm::vec3(float(args.getDouble("ambient", scene.lighting.ambient.x, 0.0, 1e6)));
     scene.camera.orbit(args.getDouble("azimuth", 0.0, -3600.0, 3600.0),
                        args.getDouble("elevation", 0.0, -90.0, 90.0));
     const auto start = std::chrono::steady_clock::now();

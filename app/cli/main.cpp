@@ -15,10 +15,16 @@ void printUsage(FILE* to) {
     std::fprintf(to,
                  "usage: diaphane-cli COMMAND [OPTIONS]\n"
                  "  --version                 print the version\n"
-                 "  render  --phantom NAME [--color] --method unlit|phong|shadow --size WxH\n"
+                 "  render  --phantom NAME [--color] --method unlit|phong|shadow|templates --size WxH\n"
                  "          --out FILE.png [--threads N] [--azimuth DEG] [--elevation DEG]\n"
                  "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
-                 "  info    --phantom NAME [--color] [--json]\n");
+                 "          [--light-dir X,Y,Z] [--ambient A]\n"
+                 "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
+                 "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
+                 "          [--no-boundaries]\n"
+                 "  info    --phantom NAME [--color] [--json]\n"
+                 "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
+                 "          [--refractive-index N] [--merge-grid G] [--json]\n");
 }
 
 }  // namespace
@@ -42,6 +48,7 @@ int main(int argc, char** argv) {
         }
         if (command == "render") return runRender(args);
         if (command == "info") return runInfo(args);
+        if (command == "templates") return runTemplates(args);
         throw UsageError("unknown command '" + command + "' (try --help)");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "diaphane-cli: error: %s\n", e.what());

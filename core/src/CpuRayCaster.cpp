@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/Error.h"
 #include "core/Parallel.h"
@@ -56,6 +57,7 @@ CpuRayCaster::CpuRayCaster(const Scene& scene)
       referenceStep_(scene.referenceStepMm()),
       voxelFromWorld_(scene.volume->voxelFromWorld()) {
     worldFromVoxelLinear_ = glm::dmat3(scene.volume->worldFromVoxel());
+    histogram_ = scene.volume->histogram(Classification::kTableSize);
     setClassification(scene.transferFunction, scene.materials);
 }
 
@@ -63,6 +65,7 @@ void CpuRayCaster::setClassification(const TransferFunction& tf,
                                      const std::vector<Material>& materials) {
     classification_ = Classification(tf, materials, volume_->valueRange(), referenceStep_);
     blockVisible_ = blocks_.visibility(classification_);
+    templateUpdate_ = templates_.update(materials, histogram_, tf);
 }
 
 bool CpuRayCaster::clip(glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) const {
@@ -104,31 +107,36 @@ float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye)
 }
 
 glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
-                              const RenderSettings& s) const {
-    glm::vec3 L = lighting_.ambient;
+                              glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
+                              const TemplateEstimator* templates, TemplateStats& stats) const {
+    glm::vec3 out = albedo * lighting_.ambient;
     for (const Light& light : lighting_.lights) {
-        float S = 1.0f;
+        glm::vec3 scattered = albedo;
         switch (method) {
             case Method::Unlit:
                 break;
             case Method::Phong:
-                S = phong(voxel, light.toLight(world), toEye);
+                scattered *= phong(voxel, light.toLight(world), toEye);
                 break;
             case Method::Shadow:
-                S = transmittanceToLight(world, light, s.shadowStepFactor * referenceStep_);
+                scattered *=
+                    transmittanceToLight(world, light, s.shadowStepFactor * referenceStep_);
                 break;
             case Method::Templates:
+                scattered =
+                    templates->scatter(voxel, world, material, albedo, light, float(rayT), stats);
+                break;
             case Method::PathTrace:
                 break;  // rejected in render()
         }
-        L += light.radianceAt(world) * S;
+        out += light.radianceAt(world) * scattered;
     }
-    return L;
+    return out;
 }
 
-CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
-                                              const RenderSettings& s) const {
-    RayResult r{glm::vec4(0.0f), 0, 0};
+CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, const RenderSettings& s,
+                                              const TemplateEstimator* templates) const {
+    RayResult r{glm::vec4(0.0f), {}};
     const glm::dvec3 o = glm::dvec3(voxelFromWorld_ * glm::dvec4(ray.origin, 1.0));
     const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * ray.direction;
     double t0, t1;
@@ -167,7 +175,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
                     const double face = d[ax] > 0.0 ? hi : lo;
                     if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
                 }
-                ++r.skipped;
+                ++r.stats.skippedBlocks;
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
                 if (tExit > next) {
@@ -183,15 +191,16 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
         }
         const glm::vec3 pv(p);
         const Optics optics = classification_.lookup(sampler_.scalar(pv));
-        ++r.samples;
+        ++r.stats.samples;
         if (optics.sigmaT > 0.0f) {
             const double x = double(optics.sigmaT) * (b - a);
             const double alpha = -std::expm1(-x);
             glm::vec3 c = optics.color;
             if (sampler_.hasColor()) c *= sampler_.color(pv);
             const glm::dvec3 world = ray.origin + tm * ray.direction;
-            const glm::vec3 L = shade(s.method, pv, world, toEye, s);
-            C += (T * alpha) * glm::dvec3(c * L);
+            const glm::vec3 scattered = shade(s.method, pv, world, toEye, c, optics.material, T, s,
+                                              templates, r.stats.templates);
+            C += (T * alpha) * glm::dvec3(scattered);
             T *= std::exp(-x);
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
         }
@@ -204,7 +213,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
 
 Image CpuRayCaster::render(const Camera& camera, int width, int height,
                            const RenderSettings& settings, RayCastStats* stats) const {
-    if (settings.method == Method::PathTrace || settings.method == Method::Templates) {
+    if (settings.method == Method::PathTrace) {
         throw Error("the CPU ray caster does not render method '" +
                     std::string(methodName(settings.method)) + "'");
     }
@@ -212,6 +221,14 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     std::vector<RayCastStats> tileStats(std::size_t(tilesX) * tilesY);
+    // One snapshot of the templates for the whole frame, even if another thread updates them.
+    const std::shared_ptr<const TemplateSet> templateSet = templates_.current();
+    std::optional<TemplateEstimator> estimator;
+    if (settings.method == Method::Templates) {
+        estimator.emplace(sampler_, classification_, *templateSet, voxelFromWorld_, referenceStep_,
+                          settings);
+    }
+    const TemplateEstimator* est = estimator ? &*estimator : nullptr;
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];
@@ -219,10 +236,11 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
             for (int x = tx * kTileSize; x < std::min(width, (tx + 1) * kTileSize); ++x) {
                 const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
                 const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
-                const RayResult res = castRay(ray, j, settings);
+                const RayResult res = castRay(ray, j, settings, est);
                 image.at(x, y) = res.rgba;
-                st.samples += res.samples;
-                st.skippedBlocks += res.skipped;
+                st.samples += res.stats.samples;
+                st.skippedBlocks += res.stats.skippedBlocks;
+                st.templates += res.stats.templates;
             }
         }
     });
@@ -231,6 +249,7 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
         for (const auto& t : tileStats) {
             stats->samples += t.samples;
             stats->skippedBlocks += t.skippedBlocks;
+            stats->templates += t.templates;
         }
     }
     return image;

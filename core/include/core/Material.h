@@ -8,6 +8,16 @@
 
 namespace diaphane {
 
+/// How a material's scatterer templates are generated (METHOD.md §2-§3).
+struct TemplateSettings {
+    int count = 8;          ///< templates per material, from seeds seed, seed + 1, ...
+    int initialLights = 4;  ///< initial lights splitting the initial energy
+    float threshold = 0.01f;
+    std::uint32_t seed = 1;
+    float mergeGrid = 0.25f;  ///< mean free paths
+    bool operator==(const TemplateSettings&) const = default;
+};
+
 struct Material {
     std::string name;
     double lower = 0.0;  ///< nominal interval, scalar units; membership is 1/2 at the ends
@@ -18,6 +28,7 @@ struct Material {
     float albedo = 0.9f;    ///< single-scattering albedo (scattering / extinction)
     float refractiveIndex = 1.4f;
     bool visible = true;
+    TemplateSettings templates;
 
     /// Membership of a scalar in [0, 1].
     float membership(double scalar) const;

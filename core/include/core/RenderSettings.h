@@ -32,6 +32,22 @@ inline constexpr float kGradientLow = 2.0f;
 inline constexpr float kGradientHigh = 20.0f;
 }  // namespace raycast
 
+/// Shared constants of the CPU and GPU template estimators (METHOD.md §4).
+namespace templates {
+/// Thin-part test: occluders are looked for out to this multiple of each photon's distance.
+inline constexpr float kThinPartMultiple = 4.0f;
+/// Early photon termination: stop at the first photon whose energy x ray transmittance is below.
+inline constexpr float kEarlyPhotonThreshold = 0.02f;
+/// A template reaches at most this many reference steps from its sample (lambda -> infinity).
+inline constexpr float kMaxReachSteps = 16.0f;
+/// Per-voxel rotations of a template about the light direction, against visible patterns.
+inline constexpr int kRotations = 8;
+/// Templates are chosen per cell of this many cells per voxel along each axis.
+inline constexpr int kChoiceCellsPerVoxel = 4;
+/// Templates blended per sample.
+inline constexpr int kTemplatesPerSample = 2;
+}  // namespace templates
+
 struct RenderSettings {
     Method method = Method::Phong;
     /// Ray step as a fraction of the reference step (the smallest voxel spacing).
@@ -44,6 +60,16 @@ struct RenderSettings {
     int threads = 0;
     /// Shadow rays: step as a fraction of the reference step.
     double shadowStepFactor = 1.0;
+    /// Templates: multiple of the photon distance the thin-part test reaches (1 = off).
+    float thinPartMultiple = templates::kThinPartMultiple;
+    /// Templates: early photon termination threshold (0 = read every photon).
+    float earlyPhotonThreshold = templates::kEarlyPhotonThreshold;
+    /// Templates: how many of the material's templates each sample blends.
+    int templatesPerSample = templates::kTemplatesPerSample;
+    /// Templates: read the 32-bit packed photons instead of floats.
+    bool packedTemplates = false;
+    /// Templates: move and reweight photons that lie in another material (METHOD.md §5).
+    bool templateBoundaries = true;
 };
 
 }  // namespace diaphane
