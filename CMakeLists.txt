@@ -19,8 +19,12 @@ include(DiaphaneFlags)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(PNG REQUIRED)
+# libepoxy: the GL loader of render/ (serves EGL and Qt contexts alike).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(DIAPHANE_BUILD_TESTS)

@@ -13,6 +13,7 @@ target_compile_definitions(diaphane_test_support PUBLIC
 
 add_executable(core_tests
     core/ClassificationTest.cpp
+    core/ClippingTest.cpp
     core/ImageTest.cpp
     core/PhantomTest.cpp
     core/RayCasterTest.cpp
@@ -30,6 +31,22 @@ if(TARGET diaphane-cli)
         DIAPHANE_VERSION_FOR_TEST="${PROJECT_VERSION}")
     add_dependencies(cli_tests diaphane-cli)
     gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+endif()
+
+# The GPU renderer against the CPU reference on Mesa's llvmpipe (headless EGL). Run under
+# xvfb-run by scripts/test.sh; each test skips with the reason when no 4.5 context exists.
+if(TARGET diaphane_render)
+    find_program(GLSLANG_VALIDATOR glslangValidator)
+    add_executable(render_tests
+        render/GlTestSupport.cpp
+        render/GpuVsCpuTest.cpp
+    )
+    target_link_libraries(render_tests PRIVATE diaphane_render diaphane_test_support
+                          GTest::gtest_main diaphane_warnings)
+    target_compile_definitions(render_tests PRIVATE
+        DIAPHANE_SHADER_DIR="${DIAPHANE_SHADER_DIR}"
+        DIAPHANE_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
+    gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 endif()
 
 # core/ stays free of Qt, OpenGL and VTK (its io/ readers aside).

@@ -141,6 +141,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * ray.direction;
     double t0, t1;
     if (!clip(o, d, t0, t1)) return r;
+    // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
+    if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
     const double ds = s.stepFactor * referenceStep_;
     const glm::ivec3 dims = sampler_.dims();
     const int bs = blocks_.blockSize();

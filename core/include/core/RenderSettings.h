@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/Clipping.h"
+
 namespace diaphane {
 
 /// What a renderer estimates for S in L = ambient + light radiance x S (METHOD.md §7).
@@ -70,6 +72,8 @@ struct RenderSettings {
     bool packedTemplates = false;
     /// Templates: move and reweight photons that lie in another material (METHOD.md §5).
     bool templateBoundaries = true;
+    /// Crop box and clipping plane applied to the primary rays.
+    Clipping clipping;
 };
 
 }  // namespace diaphane

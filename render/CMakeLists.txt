@@ -1,0 +1,73 @@
+# diaphane_render: the OpenGL 4.5 renderer. libepoxy loads GL, so the same code runs on a raw EGL
+# context (headless: tests, CLI) and on a QOpenGLWidget's context; no Qt is needed here and Qt
+# Widgets is never included (tests/core_layering checks it).
+
+# Every shader file, embedded in the library by cmake/EmbedShaders.cmake. Stage files (.vert,
+# .frag, .comp) include the .glsl files with `#include "name"` (ShaderSource.h).
+set(DIAPHANE_SHADER_FILES
+    block_ranges.comp
+    block_visibility.comp
+    camera.glsl
+    classification.glsl
+    compositing.glsl
+    constants.glsl
+    empty_space.glsl
+    frame.glsl
+    fullscreen.vert
+    lights.glsl
+    phong.glsl
+    present.frag
+    random.glsl
+    ray_box.glsl
+    raycast.glsl
+    raycast_phong.frag
+    raycast_shadow.frag
+    raycast_unlit.frag
+    shade.glsl
+    shadow.glsl
+    stats.glsl
+    tone_mapping.glsl
+    volume.glsl
+)
+set(DIAPHANE_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
+set(shader_paths ${DIAPHANE_SHADER_FILES})
+list(TRANSFORM shader_paths PREPEND ${DIAPHANE_SHADER_DIR}/)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
+add_custom_command(
+    OUTPUT ${embedded}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${DIAPHANE_SHADER_DIR}
+            "-DFILES=${DIAPHANE_SHADER_FILES}" -DOUTPUT=${embedded}
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+    DEPENDS ${shader_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+    COMMENT "Embedding shaders from resources/shaders"
+    VERBATIM)
+
+add_library(diaphane_render STATIC
+    src/ClassificationTable.cpp
+    src/EglOffscreenContext.cpp
+    src/GlBuffer.cpp
+    src/GlDebugLog.cpp
+    src/GlErrors.cpp
+    src/GlFramebuffer.cpp
+    src/GlProgram.cpp
+    src/GlQuery.cpp
+    src/GlTexture.cpp
+    src/GlVertexArray.cpp
+    src/GpuClassification.cpp
+    src/GpuPrograms.cpp
+    src/GpuRayCaster.cpp
+    src/GpuVolume.cpp
+    src/ProgressiveRefinement.cpp
+    src/ShaderSource.cpp
+    ${embedded}
+)
+target_include_directories(diaphane_render
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(diaphane_render
+    PUBLIC diaphane_core PkgConfig::EPOXY
+    PRIVATE diaphane_warnings)
+
+# For tests that validate the shader files themselves.
+set(DIAPHANE_SHADER_FILES ${DIAPHANE_SHADER_FILES} PARENT_SCOPE)
+set(DIAPHANE_SHADER_DIR ${DIAPHANE_SHADER_DIR} PARENT_SCOPE)

@@ -1,0 +1,36 @@
+#pragma once
+// Every GL program of the renderer, by name, with the stage files it is linked from, compiled
+// on first use and kept. ShaderTest compiles all of them on the real context.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/RenderSettings.h"
+#include "render/GlProgram.h"
+
+namespace diaphane::render {
+
+struct GpuProgramSpec {
+    std::string name;
+    std::vector<std::string> stageFiles;
+};
+
+class GpuPrograms {
+public:
+    /// All programs: raycast_<method> for each GPU method, present, block_ranges and
+    /// block_visibility.
+    static const std::vector<GpuProgramSpec>& specs();
+    /// The program's name for a ray-casting method ("raycast_phong").
+    static std::string raycastName(Method method);
+
+    /// The linked program, compiled now when it is not yet; throws GpuError for an unknown name
+    /// or a shader that does not compile.
+    const GlProgram& get(const std::string& name);
+    void clear() { programs_.clear(); }
+
+private:
+    std::map<std::string, GlProgram> programs_;
+};
+
+}  // namespace diaphane::render

@@ -1,0 +1,127 @@
+#pragma once
+// The OpenGL 4.5 ray caster: the GPU twin of core's CpuRayCaster (same methods, constants,
+// jitter hash, lattice of segments, opacity correction, early termination and empty-space
+// skipping; METHOD.md §7), rendering into its own offscreen framebuffer.
+//
+// Context: every call, the destructor included, needs the same OpenGL 4.5 context current that
+// was current at construction: an EglOffscreenContext for headless work (tests, CLI,
+// screenshots), or a QOpenGLWidget's context inside initializeGL/paintGL/resizeGL (and, for the
+// destructor, between makeCurrent() and doneCurrent() on QOpenGLContext::aboutToBeDestroyed).
+// This header includes no GL header, so GUI code can include it next to Qt's.
+//
+// Errors: construction throws GpuError when the context is missing or older than 4.5 or the
+// volume does not fit; render() throws GpuError when a GL error occurred during the frame. The
+// caller falls back to CpuRayCaster.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Camera.h"
+#include "core/Classification.h"
+#include "core/Image.h"
+#include "core/Light.h"
+#include "core/RenderSettings.h"
+#include "core/Scene.h"
+#include "render/ProgressiveRefinement.h"
+
+namespace diaphane::render {
+
+struct GpuRayCasterOptions {
+    /// Preview frames: fraction of the width and height rendered.
+    float previewScale = 0.5f;
+    /// Preview frames: the ray step times this.
+    double previewStepMultiplier = 2.0;
+    /// Installs a KHR_debug callback (GlDebugLog) for the renderer's lifetime. Turn it off when
+    /// the host already runs its own logger (QOpenGLDebugLogger); glGetError still runs.
+    bool debugOutput = true;
+};
+
+/// What the renderer has sent to the GPU since construction: a transfer-function or material
+/// edit adds table uploads (and template uploads), never volume uploads.
+struct GpuUploadCounts {
+    int volumeUploads = 0;  ///< volume textures written (scalar and colour count once)
+    std::size_t volumeBytes = 0;
+    int blockRangeBuilds = 0;  ///< min/max grid passes (one per volume upload)
+    int tableUploads = 0;      ///< classification lookup tables written
+    std::size_t tableBytes = 0;
+    int blockVisibilityBuilds = 0;  ///< visibility passes (one per classification)
+    int templateUploads = 0;        ///< template buffers written
+    std::size_t templateBytes = 0;
+};
+
+/// Counts of one frame, as RayCastStats on the CPU (costly atomics: for tests).
+struct GpuFrameStats {
+    std::uint64_t samples = 0;
+    std::uint64_t skippedBlocks = 0;
+};
+
+/// Benchmark timings of N frames, each finished with glFinish.
+struct FrameTimings {
+    std::vector<double> wallMs;  ///< CPU wall time from the draw call to glFinish returning
+    std::vector<double> gpuMs;   ///< GL_TIME_ELAPSED of the same frame
+    double medianWallMs() const;
+    double medianGpuMs() const;
+};
+
+class GpuRayCaster {
+public:
+    /// Uploads the scene's volume, classification and lighting. Throws GpuError (see above).
+    explicit GpuRayCaster(const Scene& scene, const GpuRayCasterOptions& options = {});
+    ~GpuRayCaster();
+    GpuRayCaster(const GpuRayCaster&) = delete;
+    GpuRayCaster& operator=(const GpuRayCaster&) = delete;
+
+    /// Whether the current context can run the renderer; *why (when given) says what is missing.
+    static bool contextSupported(std::string* why = nullptr);
+
+    /// Rebuilds and uploads the lookup tables and block visibility; the volume is not touched.
+    void setClassification(const TransferFunction& tf, const std::vector<Material>& materials);
+    void setLighting(const Lighting& lighting);
+
+    /// Renders a frame into the offscreen target: width x height for Full, the preview size
+    /// (previewScale, at least 1 pixel) with a longer step for Preview. Changes the bound
+    /// framebuffer, program, VAO and viewport. stats, when given, receives the frame's counts.
+    /// Throws Error for a method the GPU does not render, GpuError for a GL error.
+    void render(const Camera& camera, int width, int height, const RenderSettings& settings,
+                RenderQuality quality = RenderQuality::Full, GpuFrameStats* stats = nullptr);
+    /// The last frame: linear premultiplied RGBA, alpha = 1 - transmittance, rows from the top,
+    /// as CpuRayCaster::render returns it.
+    Image readImage() const;
+    /// render() then readImage().
+    Image renderImage(const Camera& camera, int width, int height, const RenderSettings& settings,
+                      RenderQuality quality = RenderQuality::Full, GpuFrameStats* stats = nullptr);
+    /// Draws the last frame, tone-mapped as Image::toSrgb8 (sRGB encoded in the shader), into
+    /// `framebuffer` (0, or QOpenGLWidget::defaultFramebufferObject()) over the viewport
+    /// (x, y, width, height) in GL window coordinates; a preview frame is stretched.
+    void present(unsigned framebuffer, int x, int y, int width, int height,
+                 const ToneMapping& tone = {});
+
+    /// Size and quality of the last frame.
+    int frameWidth() const;
+    int frameHeight() const;
+    RenderQuality frameQuality() const;
+    /// GL name of the last frame's RGBA32F texture (rows top-down), for hosts that draw it.
+    unsigned frameTexture() const;
+
+    /// Benchmark hook: renders `frames` frames after one warm-up frame, each followed by
+    /// glFinish, and returns wall and GPU times per frame.
+    FrameTimings timeFrames(const Camera& camera, int width, int height,
+                            const RenderSettings& settings, int frames,
+                            RenderQuality quality = RenderQuality::Full);
+
+    const GpuUploadCounts& uploads() const;
+    const Classification& classification() const;
+    /// GPU memory the renderer holds (textures and buffers), bytes.
+    std::size_t gpuBytes() const;
+    /// GL_RENDERER and GL_VERSION of the context.
+    std::string contextDescription() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace diaphane::render

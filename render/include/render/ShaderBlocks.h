@@ -1,0 +1,79 @@
+#pragma once
+// C++ mirrors of the shaders' uniform and storage blocks (std140 / std430), and the binding
+// points and texture units the shaders declare with layout(binding = N). Only vec4, ivec4 and
+// mat4 members, whose std140 layout is the tight one of glm; ShaderTest compares each size
+// with the compiler's layout and each binding with the program's.
+
+#include <cstdint>
+#include <glm/glm.hpp>
+
+namespace diaphane::render {
+
+inline constexpr int kMaxLights = 8;  // constants.glsl
+
+namespace binding {
+// Uniform blocks.
+inline constexpr int kFrameBlock = 0;
+inline constexpr int kVolumeBlock = 1;
+inline constexpr int kLightingBlock = 2;
+inline constexpr int kClassificationBlock = 3;
+// Storage blocks.
+inline constexpr int kRayStatsBlock = 0;
+// Texture units.
+inline constexpr int kVolumeScalar = 0;
+inline constexpr int kVolumeColor = 1;
+inline constexpr int kOpticsTable = 2;
+inline constexpr int kMaterialTable = 3;
+inline constexpr int kBlockVisible = 4;
+inline constexpr int kVisibleCount = 5;
+// Image units (compute passes).
+inline constexpr int kBlockRangesImage = 0;
+inline constexpr int kBlockVisibleImage = 1;
+}  // namespace binding
+
+struct FrameBlock {  // frame.glsl
+    glm::vec4 eye{0.0f};
+    glm::vec4 forward{0.0f};
+    glm::vec4 right{0.0f};
+    glm::vec4 up{0.0f};
+    glm::vec4 projection{0.0f};
+    glm::ivec4 image{0};
+    glm::vec4 step{0.0f};
+    glm::ivec4 switches{0};
+};
+
+struct VolumeBlock {  // volume.glsl
+    glm::mat4 voxelFromWorld{1.0f};
+    glm::mat4 worldFromVoxelGradient{1.0f};
+    glm::ivec4 dims{0};
+    glm::ivec4 blockDims{0};
+    glm::vec4 scalarDecode{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec4 invTwoSpacing{0.5f};
+};
+
+struct GpuLightBlock {  // lights.glsl, struct GpuLight
+    glm::vec4 direction{0.0f};
+    glm::vec4 position{0.0f};
+    glm::vec4 radiance{0.0f};
+};
+
+struct LightingBlock {  // lights.glsl
+    glm::vec4 ambient{0.0f};
+    glm::ivec4 lightCount{0};
+    GpuLightBlock lights[kMaxLights];
+};
+
+struct ClassificationBlock {  // classification.glsl
+    glm::vec4 table{0.0f, 1.0f, 0.0f, 0.0f};
+};
+
+struct RayStatsBlock {  // stats.glsl (std430)
+    std::uint32_t samples = 0;
+    std::uint32_t skippedBlocks = 0;
+};
+
+static_assert(sizeof(FrameBlock) == 8 * 16);
+static_assert(sizeof(VolumeBlock) == 2 * 64 + 4 * 16);
+static_assert(sizeof(LightingBlock) == 2 * 16 + kMaxLights * 3 * 16);
+
+}  // namespace diaphane::render

@@ -1,0 +1,353 @@
+#include "render/GpuRayCaster.h"
+
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+#include <epoxy/glx.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "core/Error.h"
+#include "render/GlBuffer.h"
+#include "render/GlDebugLog.h"
+#include "render/GlErrors.h"
+#include "render/GlFramebuffer.h"
+#include "render/GlQuery.h"
+#include "render/GlVertexArray.h"
+#include "render/GpuClassification.h"
+#include "render/GpuError.h"
+#include "render/GpuPrograms.h"
+#include "render/GpuVolume.h"
+#include "render/ShaderBlocks.h"
+
+namespace diaphane::render {
+namespace {
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+bool someContextIsCurrent() {
+    // Ask EGL first: asking GLX loads libGL, which a pure EGL host does not need.
+    if (eglGetCurrentContext() != EGL_NO_CONTEXT) return true;
+    return glXGetCurrentContext() != nullptr;
+}
+
+std::string mib(std::size_t bytes) {
+    return std::to_string((bytes + (std::size_t(1) << 19)) >> 20) + " MiB";
+}
+
+// Refuses early, with numbers, when the driver says the textures cannot fit; drivers without a
+// memory query report GL_OUT_OF_MEMORY at allocation instead.
+void checkFreeMemory(const Volume& volume) {
+    const std::size_t scalarBytes =
+        volume.type() == ScalarType::UInt8                                            ? 1
+        : (volume.type() == ScalarType::Int16 || volume.type() == ScalarType::UInt16) ? 2
+                                                                                      : 4;
+    const std::size_t need = volume.voxelCount() * (scalarBytes + (volume.isColor() ? 4 : 0));
+    GLint freeKb = -1;
+    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+        glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, &freeKb);
+    } else if (epoxy_has_gl_extension("GL_ATI_meminfo")) {
+        GLint info[4] = {-1, 0, 0, 0};
+        glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, info);
+        freeKb = info[0];
+    }
+    drainGlErrors();
+    if (freeKb >= 0 && need > std::size_t(freeKb) * 1024) {
+        throw GpuError("the volume needs " + mib(need) + " of GPU memory and " +
+                       mib(std::size_t(freeKb) * 1024) + " are free");
+    }
+}
+
+}  // namespace
+
+double FrameTimings::medianWallMs() const { return median(wallMs); }
+double FrameTimings::medianGpuMs() const { return median(gpuMs); }
+
+struct GpuRayCaster::Impl {
+    // Declared first so it is destroyed last: errors while freeing still reach the log.
+    std::unique_ptr<GlDebugLog> debug;
+    GpuRayCasterOptions options;
+    std::shared_ptr<const Volume> volume;
+    double referenceStep = 1.0;
+    Classification classification;
+    GpuUploadCounts uploads;
+    GpuPrograms programs;
+    std::optional<GpuVolume> gpuVolume;
+    std::optional<GpuClassification> gpuClassification;
+    GlBuffer frameUniforms;
+    GlBuffer lightingUniforms;
+    GlBuffer statsBuffer;
+    GlVertexArray vertexArray;
+    GlFramebuffer fullTarget;
+    GlFramebuffer previewTarget;
+    const GlFramebuffer* lastTarget = nullptr;
+    RenderQuality lastQuality = RenderQuality::Full;
+    int debugErrorsSeen = 0;
+
+    // Throws when GL reported an error since the last check: a frame made with an error is
+    // never returned (STYLE.md, Errors).
+    void checkErrors(const char* during) {
+        const GLenum e = drainGlErrors();
+        const int debugErrors = debug ? debug->errorCount() : 0;
+        if (e == GL_NO_ERROR && debugErrors == debugErrorsSeen) return;
+        std::string what = debugErrors > debugErrorsSeen ? debug->errorText(debugErrorsSeen) : "";
+        debugErrorsSeen = debugErrors;
+        if (what.empty()) what = glErrorName(e);
+        throw GpuError("OpenGL error while " + std::string(during) + ": " + what);
+    }
+
+    GlFramebuffer& targetFor(RenderQuality q, glm::ivec2 size) {
+        GlFramebuffer& t = q == RenderQuality::Full ? fullTarget : previewTarget;
+        if (!t || t.width() != size.x || t.height() != size.y) {
+            t = GlFramebuffer::create(size.x, size.y, GL_RGBA32F, "the frame");
+            t.color().setSampling(GL_LINEAR);  // present() stretches previews
+        }
+        return t;
+    }
+};
+
+bool GpuRayCaster::contextSupported(std::string* why) {
+    auto fail = [&](std::string reason) {
+        if (why) *why = std::move(reason);
+        return false;
+    };
+    if (!someContextIsCurrent()) return fail("no OpenGL context is current");
+    if (!epoxy_is_desktop_gl()) return fail("the current context is OpenGL ES, not desktop GL");
+    const int version = epoxy_gl_version();
+    if (version < 45) {
+        const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+        return fail("the GPU renderer needs OpenGL 4.5, the current context is " +
+                    std::string(v ? v : "unknown"));
+    }
+    return true;
+}
+
+GpuRayCaster::GpuRayCaster(const Scene& scene, const GpuRayCasterOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+    std::string why;
+    if (!contextSupported(&why)) throw GpuError(why);
+    if (!scene.volume || scene.volume->empty()) throw Error("the scene has no volume to render");
+    Impl& m = *impl_;
+    m.options = options;
+    if (options.debugOutput) m.debug = std::make_unique<GlDebugLog>();
+    drainGlErrors();  // the host's, not ours
+    m.volume = scene.volume;
+    m.referenceStep = scene.referenceStepMm();
+
+    checkFreeMemory(*scene.volume);
+    m.gpuVolume.emplace(*scene.volume);
+    ++m.uploads.volumeUploads;
+    m.uploads.volumeBytes += m.gpuVolume->uploadedBytes();
+    m.gpuVolume->computeBlockRanges(m.programs.get("block_ranges"));
+    ++m.uploads.blockRangeBuilds;
+
+    m.gpuClassification.emplace();
+    m.frameUniforms = GlBuffer::create(sizeof(FrameBlock), nullptr, "the frame uniform block");
+    m.lightingUniforms =
+        GlBuffer::create(sizeof(LightingBlock), nullptr, "the lighting uniform block");
+    m.statsBuffer = GlBuffer::create(sizeof(RayStatsBlock), nullptr, "the statistics buffer");
+    m.vertexArray = GlVertexArray::create();
+    setLighting(scene.lighting);
+    setClassification(scene.transferFunction, scene.materials);
+    m.checkErrors("uploading the scene");
+}
+
+GpuRayCaster::~GpuRayCaster() = default;
+
+void GpuRayCaster::setClassification(const TransferFunction& tf,
+                                     const std::vector<Material>& materials) {
+    Impl& m = *impl_;
+    const glm::dvec2 range = m.volume->valueRange();
+    m.classification = Classification(tf, materials, range, m.referenceStep);
+    m.uploads.tableBytes += m.gpuClassification->upload(m.classification, range);
+    ++m.uploads.tableUploads;
+    m.gpuClassification->computeBlockVisibility(m.programs.get("block_visibility"), *m.gpuVolume);
+    ++m.uploads.blockVisibilityBuilds;
+    m.checkErrors("uploading the classification");
+}
+
+void GpuRayCaster::setLighting(const Lighting& lighting) {
+    if (lighting.lights.size() > std::size_t(kMaxLights)) {
+        throw Error("the GPU renderer takes at most " + std::to_string(kMaxLights) +
+                    " lights; the scene has " + std::to_string(lighting.lights.size()));
+    }
+    LightingBlock block;
+    block.ambient = glm::vec4(lighting.ambient, 0.0f);
+    block.lightCount = glm::ivec4(int(lighting.lights.size()), 0, 0, 0);
+    for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+        const Light& l = lighting.lights[i];
+        const bool point = l.type == LightType::Point;
+        block.lights[i].direction = glm::vec4(glm::vec3(l.direction), point ? 1.0f : 0.0f);
+        block.lights[i].position = glm::vec4(glm::vec3(l.position), 1.0f);
+        block.lights[i].radiance = glm::vec4(l.radiance(), 0.0f);
+    }
+    impl_->lightingUniforms.update(0, sizeof block, &block);
+}
+
+void GpuRayCaster::render(const Camera& camera, int width, int height,
+                          const RenderSettings& settings, RenderQuality quality,
+                          GpuFrameStats* stats) {
+    Impl& m = *impl_;
+    if (settings.method == Method::PathTrace || settings.method == Method::Templates) {
+        throw Error("the GPU ray caster does not render method '" +
+                    std::string(methodName(settings.method)) + "'");
+    }
+    if (width < 1 || height < 1) throw Error("the image size must be at least 1x1");
+    const bool preview = quality == RenderQuality::Preview;
+    const double scale = preview ? double(m.options.previewScale) : 1.0;
+    const glm::ivec2 size(std::max(1, int(std::ceil(width * scale))),
+                          std::max(1, int(std::ceil(height * scale))));
+    const double stepScale = preview ? m.options.previewStepMultiplier : 1.0;
+    const GlProgram& program = m.programs.get(GpuPrograms::raycastName(settings.method));
+    GlFramebuffer& target = m.targetFor(quality, size);
+
+    FrameBlock f;
+    const bool ortho = camera.projection == Projection::Orthographic;
+    f.eye = glm::vec4(glm::vec3(camera.eye()), 1.0f);
+    f.forward = glm::vec4(glm::vec3(-camera.backward()), 0.0f);
+    f.right = glm::vec4(glm::vec3(camera.right()), 0.0f);
+    f.up = glm::vec4(glm::vec3(camera.up()), 0.0f);
+    const double t = ortho ? 0.5 * camera.orthoHeight
+                           : std::tan(0.5 * camera.fovYDeg * 3.14159265358979323846 / 180.0);
+    f.projection =
+        glm::vec4(float(t), float(double(size.x) / double(size.y)), ortho ? 1.0f : 0.0f, 0.0f);
+    f.image = glm::ivec4(size, settings.jitter ? 1 : 0, 0);
+    f.step = glm::vec4(float(settings.stepFactor * m.referenceStep * stepScale),
+                       float(settings.shadowStepFactor * m.referenceStep * stepScale), 0.0f, 0.0f);
+    f.switches = glm::ivec4(settings.emptySpaceSkipping ? 1 : 0,
+                            settings.earlyRayTermination ? 1 : 0, stats ? 1 : 0, 0);
+    m.frameUniforms.update(0, sizeof f, &f);
+    if (stats) {
+        const RayStatsBlock zero;
+        m.statsBuffer.update(0, sizeof zero, &zero);
+    }
+
+    glBindBufferBase(GL_UNIFORM_BUFFER, binding::kFrameBlock, m.frameUniforms.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, binding::kLightingBlock, m.lightingUniforms.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::kRayStatsBlock, m.statsBuffer.id());
+    m.gpuVolume->bind();
+    m.gpuClassification->bind();
+    glBindFramebuffer(GL_FRAMEBUFFER, target.id());
+    glViewport(0, 0, size.x, size.y);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(program.id());
+    glBindVertexArray(m.vertexArray.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    m.lastTarget = &target;
+    m.lastQuality = quality;
+    if (stats) {
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        RayStatsBlock s;
+        glGetNamedBufferSubData(m.statsBuffer.id(), 0, sizeof s, &s);
+        stats->samples = s.samples;
+        stats->skippedBlocks = s.skippedBlocks;
+    }
+    m.checkErrors("rendering a frame");
+}
+
+Image GpuRayCaster::readImage() const {
+    const Impl& m = *impl_;
+    if (!m.lastTarget) throw Error("no frame has been rendered yet");
+    Image image(m.lastTarget->width(), m.lastTarget->height());
+    glGetTextureImage(m.lastTarget->color().id(), 0, GL_RGBA, GL_FLOAT,
+                      GLsizei(image.pixels().size() * sizeof(glm::vec4)), image.pixels().data());
+    impl_->checkErrors("reading the frame back");
+    return image;
+}
+
+Image GpuRayCaster::renderImage(const Camera& camera, int width, int height,
+                                const RenderSettings& settings, RenderQuality quality,
+                                GpuFrameStats* stats) {
+    render(camera, width, height, settings, quality, stats);
+    return readImage();
+}
+
+void GpuRayCaster::present(unsigned framebuffer, int x, int y, int width, int height,
+                           const ToneMapping& tone) {
+    Impl& m = *impl_;
+    if (!m.lastTarget) throw Error("no frame has been rendered yet");
+    const GlProgram& program = m.programs.get("present");
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(x, y, width, height);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // the shader encodes sRGB itself
+    glUseProgram(program.id());
+    glProgramUniform1f(program.id(), 0, tone.exposure);
+    glProgramUniform3f(program.id(), 1, tone.background.r, tone.background.g, tone.background.b);
+    glProgramUniform1i(program.id(), 2, tone.transparentBackground ? 1 : 0);
+    glBindTextureUnit(0, m.lastTarget->color().id());
+    glBindVertexArray(m.vertexArray.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    m.checkErrors("presenting a frame");
+}
+
+int GpuRayCaster::frameWidth() const { return impl_->lastTarget ? impl_->lastTarget->width() : 0; }
+
+int GpuRayCaster::frameHeight() const {
+    return impl_->lastTarget ? impl_->lastTarget->height() : 0;
+}
+
+RenderQuality GpuRayCaster::frameQuality() const { return impl_->lastQuality; }
+
+unsigned GpuRayCaster::frameTexture() const {
+    return impl_->lastTarget ? impl_->lastTarget->color().id() : 0;
+}
+
+FrameTimings GpuRayCaster::timeFrames(const Camera& camera, int width, int height,
+                                      const RenderSettings& settings, int frames,
+                                      RenderQuality quality) {
+    using Clock = std::chrono::steady_clock;
+    FrameTimings out;
+    GlQuery query = GlQuery::create(GL_TIME_ELAPSED);
+    render(camera, width, height, settings, quality);  // warm-up: compiles, allocates
+    glFinish();
+    for (int i = 0; i < frames; ++i) {
+        const auto start = Clock::now();
+        glBeginQuery(GL_TIME_ELAPSED, query.id());
+        render(camera, width, height, settings, quality);
+        glEndQuery(GL_TIME_ELAPSED);
+        glFinish();
+        const auto end = Clock::now();
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &ns);
+        out.wallMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        out.gpuMs.push_back(double(ns) * 1e-6);
+    }
+    impl_->checkErrors("timing frames");
+    return out;
+}
+
+const GpuUploadCounts& GpuRayCaster::uploads() const { return impl_->uploads; }
+
+const Classification& GpuRayCaster::classification() const { return impl_->classification; }
+
+std::size_t GpuRayCaster::gpuBytes() const {
+    const Impl& m = *impl_;
+    std::size_t n = m.gpuVolume->gpuBytes() + m.gpuClassification->gpuBytes() +
+                    m.frameUniforms.byteCount() + m.lightingUniforms.byteCount() +
+                    m.statsBuffer.byteCount();
+    if (m.fullTarget) n += m.fullTarget.color().byteCount();
+    if (m.previewTarget) n += m.previewTarget.color().byteCount();
+    return n;
+}
+
+std::string GpuRayCaster::contextDescription() const {
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    return std::string(r ? r : "?") + ", " + (v ? v : "?");
+}
+
+}  // namespace diaphane::render

@@ -1,0 +1,57 @@
+// The GPU ray caster against the CPU reference, image for image: every method on every phantom,
+// scalar and colour, at 64x64 on 48-voxel phantoms (llvmpipe is slow).
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include "GlTestSupport.h"
+#include "core/CpuRayCaster.h"
+#include "core/Phantoms.h"
+#include "render/GpuRayCaster.h"
+
+namespace diaphane {
+namespace {
+
+using render::GpuRayCaster;
+
+// Float on the GPU against double on the CPU, and hardware trilinear filtering against the
+// CPU's: per-pixel differences stay far below one 8-bit level (1/255 = 3.9e-3) except at a few
+// silhouette and gradient-threshold pixels.
+constexpr double kRmseTolerance = 2e-3;
+constexpr double kMaxTolerance = 5e-2;
+constexpr int kImageSize = 64;
+constexpr int kPhantomSize = 48;
+
+using Case = std::tuple<std::string, bool, Method>;
+
+class GpuMatchesCpu : public test::GlTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(GpuMatchesCpu, WithinTolerance) {
+    const auto& [phantom, color, method] = GetParam();
+    const Scene scene = makePhantom(phantom, {color, kPhantomSize});
+    RenderSettings settings;
+    settings.method = method;
+    const CpuRayCaster cpu(scene);
+    const Image expected = cpu.render(scene.camera, kImageSize, kImageSize, settings);
+    GpuRayCaster gpu(scene);
+    const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
+    const std::string name =
+        "gpu-" + phantom + (color ? "-color-" : "-scalar-") + std::string(methodName(method));
+    test::expectImagesClose(name, actual, expected, kRmseTolerance, kMaxTolerance);
+}
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+    const auto& [phantom, color, method] = info.param;
+    return phantom + (color ? "Color" : "Scalar") + std::string(methodName(method));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Phantoms, GpuMatchesCpu,
+    ::testing::Combine(::testing::Values("head", "hand", "slab"), ::testing::Bool(),
+                       ::testing::Values(Method::Unlit, Method::Phong, Method::Shadow)),
+    caseName);
+
+}  // namespace
+}  // namespace diaphane
