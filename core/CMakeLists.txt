@@ -8,8 +8,10 @@ add_library(diaphane_core STATIC
     src/Histogram.cpp
     src/Image.cpp
     src/Light.cpp
+    src/MajorantGrid.cpp
     src/Material.cpp
     src/Parallel.cpp
+    src/PathTracer.cpp
     src/Phantoms.cpp
     src/RenderSettings.cpp
     src/ScalarType.cpp

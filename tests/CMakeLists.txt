@@ -15,6 +15,7 @@ add_executable(core_tests
     core/ClassificationTest.cpp
     core/ClippingTest.cpp
     core/ImageTest.cpp
+    core/PathTracerTest.cpp
     core/PhantomTest.cpp
     core/RayCasterTest.cpp
     core/TemplateGeneratorTest.cpp
