@@ -7,6 +7,7 @@ add_library(diaphane_core STATIC
     src/CpuRayCaster.cpp
     src/Histogram.cpp
     src/Image.cpp
+    src/ImageMetrics.cpp
     src/Light.cpp
     src/MajorantGrid.cpp
     src/Material.cpp

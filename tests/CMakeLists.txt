@@ -14,6 +14,7 @@ target_compile_definitions(diaphane_test_support PUBLIC
 add_executable(core_tests
     core/ClassificationTest.cpp
     core/ClippingTest.cpp
+    core/ImageMetricsTest.cpp
     core/ImageTest.cpp
     core/PathTracerTest.cpp
     core/PhantomTest.cpp
