@@ -5,6 +5,7 @@
 #include "SceneSource.h"
 #include "core/CpuRayCaster.h"
 #include "core/Error.h"
+#include "core/PathTracer.h"
 #include "core/Phantoms.h"
 
 namespace diaphane::cli {
@@ -25,7 +26,10 @@ int runRender(const ArgList& argv) {
                                     "templates-per-sample",
                                     "template-count",
                                     "initial-lights",
-                                    "threshold"};
+                                    "threshold",
+                                    "spp",
+                                    "seed",
+                                    "max-depth"};
     std::set<std::string> flags = {"no-jitter", "no-skipping", "packed", "no-boundaries"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
@@ -74,14 +78,35 @@ int runRender(const ArgList& argv) {
     scene.camera.orbit(args.getDouble("azimuth", 0.0, -3600.0, 3600.0),
                        args.getDouble("elevation", 0.0, -90.0, 90.0));
     const auto start = std::chrono::steady_clock::now();
-    const CpuRayCaster caster(scene);
-    const Image image = caster.render(scene.camera, size.x, size.y, settings);
+    Image image;
+    double meanStandardError = -1.0;
+    if (settings.method == Method::PathTrace) {
+        // The Monte Carlo reference: its own renderer, not a ray-casting method.
+        PathTraceSettings pt;
+        pt.samplesPerPixel = args.getInt("spp", pt.samplesPerPixel, 1, 1 << 20);
+        pt.seed = std::uint64_t(args.getInt("seed", 0, 0, 2147483647));
+        pt.maxDepth = args.getInt("max-depth", pt.maxDepth, 1, 1 << 20);
+        pt.threads = settings.threads;
+        PathTracer tracer(scene);
+        image = tracer.render(scene.camera, size.x, size.y, pt);
+        const Image se = tracer.standardError();
+        double sum = 0.0;
+        for (const glm::vec4& e : se.pixels()) sum += (e.r + e.g + e.b) / 3.0;
+        meanStandardError = sum / double(image.pixels().size());
+    } else {
+        const CpuRayCaster caster(scene);
+        image = caster.render(scene.camera, size.x, size.y, settings);
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     writePng(*out, image, tone);
     std::printf("%s\n", out->c_str());
     std::fprintf(stderr, "rendered %dx%d with %s in %.0f ms\n", size.x, size.y,
                  std::string(methodName(settings.method)).c_str(), ms);
+    if (meanStandardError >= 0.0) {
+        std::fprintf(stderr, "mean standard error per pixel (linear RGB): %.3g\n",
+                     meanStandardError);
+    }
     return 0;
 }
 
