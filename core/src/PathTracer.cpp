@@ -204,7 +204,9 @@ glm::vec4 PathTracer::tracePath(const Ray& primary, Rng& rng) const {
         const VoxelRay ray = toVoxel(origin, dir);
         double t0, t1;
         Collision c;
-        const bool inside = majorants_.clip(ray.origin, ray.direction, t0, t1);
+        bool inside = majorants_.clip(ray.origin, ray.direction, t0, t1);
+        // Clipping narrows the primary ray only (world and voxel rays share t, in mm).
+        if (inside && depth == 0) inside = settings_.clipping.clipRay(origin, dir, t0, t1);
         if (!inside || !sampleCollision(ray, t0, t1, settings_.majorantScale, rng, c)) {
             // Escaped: a scattered path sees the uniform environment; the primary ray shows the
             // background through alpha instead.

@@ -433,6 +433,41 @@ TEST(PathTracerSingleScattering, MatchesTheShadowRayCasterPixelForPixel) {
     }
 }
 
+TEST(PathTracerSingleScattering, ClippingCutsThePrimaryRaysOnly) {
+    // The crop box keeps the slab's lower half (z <= 0): the camera looks down into optical depth
+    // tau/2 .. tau, while the light, from above, still crosses the cut-away upper half. At
+    // mu = mu0 = 1 the single-scattered radiance is rho pE int_{tau/2}^{tau} e^{-(t - tau/2)}
+    // e^{-t} dt = rho pE e^{-tau/2} (1 - e^{-tau}) / 2, and the opacity is that of half the slab.
+    // The ray caster with the same crop must agree to 0.5 %.
+    Scene s = slabScene(0.1f, 0.8f);
+    s.lighting.lights = {slabLight(0.0, false)};
+    const double tau = -std::log(0.9) * 24.0;
+    Clipping crop;
+    crop.cropEnabled = true;
+    crop.cropMax.z = 0.0;
+    PathTracer tracer(s);
+    PathTraceSettings ps;
+    ps.seed = 37;
+    ps.maxDepth = 1;
+    ps.samplesPerPixel = 2048;
+    ps.clipping = crop;
+    tracer.render(centreCamera(90.0), 8, 8, ps);
+    const double expected = 0.8 * std::exp(-0.5 * tau) * -std::expm1(-tau) / 2.0;
+    expectAgrees("cropped slab, single scattering",
+                 pooled(tracer.image(), tracer.standardError(), 0), expected, 0.01);
+    const Estimate alpha = pooled(tracer.image(), tracer.standardError(), 3);
+    expectAgrees("cropped slab, transmittance", {1.0 - alpha.mean, alpha.standardError},
+                 std::exp(-0.5 * tau), 0.02);
+    const CpuRayCaster caster(s);
+    RenderSettings rs;
+    rs.method = Method::Shadow;
+    rs.clipping = crop;
+    const double got = caster.render(centreCamera(90.0), 4, 4, rs).at(1, 1).r;
+    std::printf("shadow, cropped slab: expected %.6f got %.6f  rel %+.4f%%\n", expected, got,
+                100.0 * (got / expected - 1.0));
+    EXPECT_NEAR(got / expected, 1.0, 0.005);
+}
+
 // --- Furnace
 // ---------------------------------------------------------------------------------------
 

@@ -25,6 +25,7 @@
 #include "core/BlockGrid.h"
 #include "core/Camera.h"
 #include "core/Classification.h"
+#include "core/Clipping.h"
 #include "core/Image.h"
 #include "core/Light.h"
 #include "core/MajorantGrid.h"
@@ -48,6 +49,9 @@ struct PathTraceSettings {
     float majorantScale = 1.0f;
     /// Worker threads, 0 = all cores. Does not change the image.
     int threads = 0;
+    /// Crop box and clipping plane, as RenderSettings::clipping: they cut the primary rays only,
+    /// so light still scatters through and is shadowed by the whole volume.
+    Clipping clipping;
 };
 
 /// A Monte Carlo estimate and the standard error of its mean.
