@@ -9,6 +9,7 @@ add_library(diaphane_core STATIC
     src/Image.cpp
     src/ImageMetrics.cpp
     src/Light.cpp
+    src/LightVolume.cpp
     src/MajorantGrid.cpp
     src/Material.cpp
     src/Parallel.cpp
@@ -17,11 +18,13 @@ add_library(diaphane_core STATIC
     src/RenderSettings.cpp
     src/ScalarType.cpp
     src/Scene.cpp
+    src/ShadowRay.cpp
     src/ScatterTemplate.cpp
     src/TemplateEstimator.cpp
     src/TemplateGenerator.cpp
     src/TemplateLibrary.cpp
     src/TransferFunction.cpp
+    src/TransmittanceGrid.cpp
     src/Volume.cpp
     src/VolumeSampler.cpp
 )

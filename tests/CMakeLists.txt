@@ -16,6 +16,7 @@ add_executable(core_tests
     core/ClippingTest.cpp
     core/ImageMetricsTest.cpp
     core/ImageTest.cpp
+    core/LightVolumeTest.cpp
     core/PathTracerTest.cpp
     core/PhantomTest.cpp
     core/RayCasterTest.cpp

@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "core/Parallel.h"
+#include "core/ShadowRay.h"
 
 namespace diaphane {
 namespace {
@@ -28,23 +29,6 @@ float pixelJitter(int x, int y) {
 float smoothstep(float a, float b, float x) {
     const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
-}
-
-// Ray parameter interval inside the box [lo, hi] (slab method); false when it misses.
-bool clipToBox(glm::dvec3 o, glm::dvec3 d, glm::dvec3 lo, glm::dvec3 hi, double& t0, double& t1) {
-    t0 = 0.0;
-    t1 = kInf;
-    for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0.0) {
-            if (o[a] < lo[a] || o[a] > hi[a]) return false;
-            continue;
-        }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    return t0 < t1;
 }
 
 }  // namespace
@@ -69,24 +53,11 @@ void CpuRayCaster::setClassification(const TransferFunction& tf,
 }
 
 bool CpuRayCaster::clip(glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) const {
-    return clipToBox(o, d, glm::dvec3(-0.5), glm::dvec3(sampler_.dims()) - 0.5, t0, t1);
+    return clipRayToVolume(o, d, sampler_.dims(), t0, t1);
 }
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
-    const glm::dvec3 dirWorld = light.toLight(world);
-    const glm::dvec3 o = glm::dvec3(voxelFromWorld_ * glm::dvec4(world, 1.0));
-    const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * dirWorld;
-    double t0, t1;
-    if (!clip(o, d, t0, t1)) return 1.0f;
-    t1 = std::min(t1, light.distanceFrom(world));
-    // Optical depth by the midpoint rule over steps of ds; stop once the light is gone.
-    double tau = 0.0;
-    for (double a = t0; a < t1 && tau < 20.0; a += ds) {
-        const double b = std::min(a + ds, t1);
-        const glm::vec3 p(o + (0.5 * (a + b)) * d);
-        tau += double(classification_.lookup(sampler_.scalar(p)).sigmaT) * (b - a);
-    }
-    return float(std::exp(-tau));
+    return shadowTransmittance(sampler_, classification_, voxelFromWorld_, world, light, ds);
 }
 
 float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const {
@@ -108,9 +79,11 @@ float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye)
 
 glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
                               glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
-                              const TemplateEstimator* templates, TemplateStats& stats) const {
+                              const TemplateEstimator* templates, const LightVolume* lightVolume,
+                              TemplateStats& stats) const {
     glm::vec3 out = albedo * lighting_.ambient;
-    for (const Light& light : lighting_.lights) {
+    for (std::size_t li = 0; li < lighting_.lights.size(); ++li) {
+        const Light& light = lighting_.lights[li];
         glm::vec3 scattered = albedo;
         switch (method) {
             case Method::Unlit:
@@ -126,6 +99,9 @@ glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, 
                 scattered =
                     templates->scatter(voxel, world, material, albedo, light, float(rayT), stats);
                 break;
+            case Method::TemplatesCached:
+                scattered *= lightVolume->factor(voxel, int(li));
+                break;
             case Method::PathTrace:
                 break;  // rejected in render()
         }
@@ -135,7 +111,8 @@ glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, 
 }
 
 CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, const RenderSettings& s,
-                                              const TemplateEstimator* templates) const {
+                                              const TemplateEstimator* templates,
+                                              const LightVolume* lightVolume) const {
     RayResult r{glm::vec4(0.0f), {}};
     const glm::dvec3 o = glm::dvec3(voxelFromWorld_ * glm::dvec4(ray.origin, 1.0));
     const glm::dvec3 d = glm::dmat3(voxelFromWorld_) * ray.direction;
@@ -201,7 +178,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             if (sampler_.hasColor()) c *= sampler_.color(pv);
             const glm::dvec3 world = ray.origin + tm * ray.direction;
             const glm::vec3 scattered = shade(s.method, pv, world, toEye, c, optics.material, T, s,
-                                              templates, r.stats.templates);
+                                              templates, lightVolume, r.stats.templates);
             C += (T * alpha) * glm::dvec3(scattered);
             T *= std::exp(-x);
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
@@ -231,6 +208,12 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
                           settings);
     }
     const TemplateEstimator* est = estimator ? &*estimator : nullptr;
+    const LightVolume* lightVolume = nullptr;
+    if (settings.method == Method::TemplatesCached) {
+        updateLightVolume(settings);
+        std::lock_guard<std::mutex> lock(lightMutex_);
+        lightVolume = fine_.volume.get();
+    }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];
@@ -238,7 +221,7 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
             for (int x = tx * kTileSize; x < std::min(width, (tx + 1) * kTileSize); ++x) {
                 const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
                 const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
-                const RayResult res = castRay(ray, j, settings, est);
+                const RayResult res = castRay(ray, j, settings, est, lightVolume);
                 image.at(x, y) = res.rgba;
                 st.samples += res.stats.samples;
                 st.skippedBlocks += res.stats.skippedBlocks;
@@ -255,6 +238,74 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
         }
     }
     return image;
+}
+
+void CpuRayCaster::setLighting(const Lighting& lighting) {
+    if (lighting == lighting_) return;
+    lighting_ = lighting;
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    fine_.lightingCurrent = false;
+    coarse_.lightingCurrent = false;
+}
+
+bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s, int downsample) const {
+    if (!c.volume || !c.lightingCurrent) return false;
+    const RenderSettings& o = c.settings;
+    LightVolumeOptions want = s.lightVolume;
+    want.downsample = downsample;
+    return c.volume->options() == want && o.thinPartMultiple == s.thinPartMultiple &&
+           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries;
+}
+
+LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings& s,
+                                             int downsample) const {
+    LightVolumeStats stats;
+    if (cacheMatches(c, s, downsample)) {
+        // Same light and options: only a classification edit can have changed anything.
+        stats = c.volume->update(c.classification, classification_, templates_.current(),
+                                 lighting_, s, s.threads);
+    } else {
+        LightVolumeOptions options = s.lightVolume;
+        options.downsample = downsample;
+        c.volume = std::make_unique<LightVolume>(sampler_, voxelFromWorld_, referenceStep_, options);
+        stats = c.volume->build(classification_, templates_.current(), lighting_, s, s.threads);
+        c.settings = s;
+        c.lightingCurrent = true;
+    }
+    c.classification = classification_;
+    lightEvaluations_ += stats.evaluated;
+    return stats;
+}
+
+LightVolumeStats CpuRayCaster::updateLightVolume(const RenderSettings& settings) const {
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    return bringUpToDate(fine_, settings, std::max(1, settings.lightVolume.downsample));
+}
+
+bool CpuRayCaster::refineLightVolume(const RenderSettings& settings) const {
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    const int target = std::max(1, settings.lightVolume.downsample);
+    if (cacheMatches(fine_, settings, target)) {
+        bringUpToDate(fine_, settings, target);
+        return true;
+    }
+    const int coarse = std::max(4, target);
+    if (coarse > target && !cacheMatches(coarse_, settings, coarse)) {
+        bringUpToDate(coarse_, settings, coarse);
+        return false;
+    }
+    bringUpToDate(fine_, settings, target);
+    return true;
+}
+
+std::uint64_t CpuRayCaster::lightVolumeEvaluations() const {
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    return lightEvaluations_;
+}
+
+std::size_t CpuRayCaster::lightVolumeBytes() const {
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    return fine_.volume ? fine_.volume->bytes() : 0;
 }
 
 }  // namespace diaphane

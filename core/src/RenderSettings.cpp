@@ -14,13 +14,16 @@ std::string_view methodName(Method m) {
             return "templates";
         case Method::PathTrace:
             return "pathtrace";
+        case Method::TemplatesCached:
+            return "templates-cached";
     }
     return "unlit";
 }
 
 std::optional<Method> methodFromName(std::string_view name) {
     for (Method m :
-         {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates, Method::PathTrace}) {
+         {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates, Method::PathTrace,
+          Method::TemplatesCached}) {
         if (methodName(m) == name) return m;
     }
     return std::nullopt;

@@ -81,7 +81,7 @@ glm::vec3 TemplateEstimator::albedoAt(glm::vec3 v) const {
 
 glm::vec3 TemplateEstimator::scatter(glm::vec3 voxel, glm::dvec3 world, int material,
                                      glm::vec3 albedo, const Light& light, float rayT,
-                                     TemplateStats& stats) const {
+                                     TemplateStats& stats, const TransmittanceGrid* shadow) const {
     const MaterialTemplates* mt = templates_.forMaterial(material);
     if (!mt || mt->templates.empty()) return albedo;
     // The choice cell is a quarter voxel: consecutive samples of a ray (half a voxel apart) use
@@ -97,6 +97,7 @@ glm::vec3 TemplateEstimator::scatter(glm::vec3 voxel, glm::dvec3 world, int mate
     f.material = material;
     f.albedo = albedo;
     f.light = &light;
+    f.shadow = shadow;
     f.lightDistance = light.distanceFrom(world);
     f.scale = scale;
     f.l = light.toLight(world);
@@ -161,12 +162,17 @@ bool TemplateEstimator::estimateOne(const ScatterTemplate& tmpl, const PackedTem
                 at = lookup(glm::vec3(f.voxel + d));
             }
         }
-        // Occlusion at the photon and, for the thin-part test, further along the same line.
-        double tau = double(at.sigmaT) * lengthMm;
-        for (int j = 2; j <= steps && tau < 30.0; ++j) {
-            tau += double(lookup(glm::vec3(f.voxel + double(j) * d)).sigmaT) * lengthMm;
+        double v;
+        if (f.shadow) {
+            v = f.shadow->sample(glm::vec3(f.voxel + d));  // global: transmittance to the light
+        } else {
+            // Occlusion at the photon and, for the thin-part test, further along the same line.
+            double tau = double(at.sigmaT) * lengthMm;
+            for (int j = 2; j <= steps && tau < 30.0; ++j) {
+                tau += double(lookup(glm::vec3(f.voxel + double(j) * d)).sigmaT) * lengthMm;
+            }
+            v = std::exp(-tau);
         }
-        const double v = std::exp(-tau);
         const glm::vec3 c = at.sigmaT > 0.0f ? albedoAt(glm::vec3(f.voxel + d)) : f.albedo;
         num += (energy * v) * glm::dvec3(c);
         den += energy;

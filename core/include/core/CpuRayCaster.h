@@ -6,12 +6,14 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 
 #include "core/BlockGrid.h"
 #include "core/Camera.h"
 #include "core/Classification.h"
 #include "core/Image.h"
 #include "core/Light.h"
+#include "core/LightVolume.h"
 #include "core/RenderSettings.h"
 #include "core/Scene.h"
 #include "core/TemplateEstimator.h"
@@ -38,7 +40,21 @@ public:
     /// What the last setClassification did to the templates.
     const TemplateLibrary::UpdateStats& lastTemplateUpdate() const { return templateUpdate_; }
     const Histogram& histogram() const { return histogram_; }
-    void setLighting(const Lighting& lighting) { lighting_ = lighting; }
+    /// A change of lights invalidates the light volume (templates-cached).
+    void setLighting(const Lighting& lighting);
+
+    /// templates-cached: brings the light volume up to date for these settings and returns what
+    /// that took (nothing when it was current). A camera move never needs it; a light change
+    /// rebuilds; a classification edit re-evaluates only the cells it reaches. render() calls it.
+    LightVolumeStats updateLightVolume(const RenderSettings& settings) const;
+    /// Progressive refinement after a light change: builds a coarse (1/4) light volume first,
+    /// then the requested one; render() uses the finest that is current. Returns true when the
+    /// requested resolution is current.
+    bool refineLightVolume(const RenderSettings& settings) const;
+    /// Cells evaluated by all light-volume work so far (for tests: "what was recomputed").
+    std::uint64_t lightVolumeEvaluations() const;
+    /// Memory of the current light volume, bytes (0 when none).
+    std::size_t lightVolumeBytes() const;
 
     /// Renders; thread-safe (const). stats, when given, receives counts of this render.
     Image render(const Camera& camera, int width, int height, const RenderSettings& settings,
@@ -58,12 +74,13 @@ private:
         RayCastStats stats;
     };
     RayResult castRay(const Ray& worldRay, float jitter, const RenderSettings& s,
-                      const TemplateEstimator* templates) const;
+                      const TemplateEstimator* templates, const LightVolume* lightVolume) const;
     /// Radiance scattered toward the eye per unit albedo-weighted opacity: albedo x ambient plus,
     /// per light, radiance x S x albedo (or the template estimate, which colours by itself).
     glm::vec3 shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
                     glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
-                    const TemplateEstimator* templates, TemplateStats& stats) const;
+                    const TemplateEstimator* templates, const LightVolume* lightVolume,
+                    TemplateStats& stats) const;
     float phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const;
     /// Ray [tNear, tFar] (mm along the normalized world ray) inside the voxel box.
     bool clip(glm::dvec3 originVoxel, glm::dvec3 dirVoxel, double& tNear, double& tFar) const;
@@ -78,6 +95,19 @@ private:
     TemplateLibrary::UpdateStats templateUpdate_;
     Lighting lighting_;
     double referenceStep_ = 1.0;
+
+    // The light volume and what it was computed for; guarded by lightMutex_ (render is const).
+    struct LightCache {
+        std::unique_ptr<LightVolume> volume;
+        Classification classification;  ///< what volume's estimate was computed with
+        RenderSettings settings;
+        bool lightingCurrent = false;
+    };
+    bool cacheMatches(const LightCache& c, const RenderSettings& s, int downsample) const;
+    LightVolumeStats bringUpToDate(LightCache& c, const RenderSettings& s, int downsample) const;
+    mutable std::mutex lightMutex_;
+    mutable LightCache fine_, coarse_;
+    mutable std::uint64_t lightEvaluations_ = 0;
     glm::dmat4 voxelFromWorld_{1.0};
     glm::dmat3 worldFromVoxelLinear_{1.0};
 };

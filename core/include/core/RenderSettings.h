@@ -15,6 +15,7 @@ enum class Method {
     Shadow,     ///< transmittance to the light along a shadow ray: exact single scattering
     Templates,  ///< scatterer templates per sample (METHOD.md §4-§5)
     PathTrace,  ///< Monte Carlo reference (METHOD.md §7); not a ray-casting method
+    TemplatesCached,  ///< the template estimate read from a light volume (one fetch per sample)
 };
 
 std::string_view methodName(Method m);
@@ -50,6 +51,14 @@ inline constexpr int kChoiceCellsPerVoxel = 4;
 inline constexpr int kTemplatesPerSample = 2;
 }  // namespace templates
 
+/// The light volume of method templates-cached.
+struct LightVolumeOptions {
+    int downsample = 1;  ///< 1, 2 or 4 voxels per cell along each axis
+    bool globalShadow = false;
+    int templatesPerCell = 2;  ///< templates blended per cell (paid once, not per frame)
+    bool operator==(const LightVolumeOptions&) const = default;
+};
+
 struct RenderSettings {
     Method method = Method::Phong;
     /// Ray step as a fraction of the reference step (the smallest voxel spacing).
@@ -72,6 +81,8 @@ struct RenderSettings {
     bool packedTemplates = false;
     /// Templates: move and reweight photons that lie in another material (METHOD.md §5).
     bool templateBoundaries = true;
+    /// templates-cached: resolution and global shadowing of the light volume.
+    LightVolumeOptions lightVolume;
     /// Crop box and clipping plane applied to the primary rays.
     Clipping clipping;
 };

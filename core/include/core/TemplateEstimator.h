@@ -19,6 +19,7 @@
 #include "core/Light.h"
 #include "core/RenderSettings.h"
 #include "core/TemplateLibrary.h"
+#include "core/TransmittanceGrid.h"
 #include "core/VolumeSampler.h"
 
 namespace diaphane {
@@ -45,9 +46,12 @@ public:
 
     /// S_c for one light at a sample: voxel and world position, dominant material, the
     /// scattering albedo there (data colour included) and the ray's transmittance so far.
-    /// Samples whose material has no templates get albedo (unoccluded).
+    /// Samples whose material has no templates get albedo (unoccluded). With a transmittance
+    /// grid (global shadowing) each photon is weighted by the transmittance to the light at its
+    /// position instead of the local occlusion and thin-part test.
     glm::vec3 scatter(glm::vec3 voxel, glm::dvec3 world, int material, glm::vec3 albedo,
-                      const Light& light, float rayTransmittance, TemplateStats& stats) const;
+                      const Light& light, float rayTransmittance, TemplateStats& stats,
+                      const TransmittanceGrid* shadow = nullptr) const;
 
     /// Template and rotation chosen for a voxel: a hash, so neighbours differ without pattern.
     static std::uint32_t voxelChoice(glm::vec3 voxel);
@@ -69,9 +73,10 @@ private:
         glm::vec3 albedo;
         const Light* light;
         double lightDistance;
-        double scale;           ///< mm per mean free path
-        glm::dvec3 t, b, l;     ///< world axes of the template (l toward the light)
-        glm::dvec3 tv, bv, lv;  ///< the same, times scale, in voxel units
+        double scale;                     ///< mm per mean free path
+        glm::dvec3 t, b, l;               ///< world axes of the template (l toward the light)
+        glm::dvec3 tv, bv, lv;            ///< the same, times scale, in voxel units
+        const TransmittanceGrid* shadow;  ///< global shadowing, or null
     };
     /// One template's S_c; false when no photon on the light's side was read.
     bool estimateOne(const ScatterTemplate& tmpl, const PackedTemplate& packed, const Frame& f,
