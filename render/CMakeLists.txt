@@ -9,6 +9,7 @@ set(DIAPHANE_SHADER_FILES
     block_visibility.comp
     camera.glsl
     classification.glsl
+    clipping.glsl
     compositing.glsl
     constants.glsl
     empty_space.glsl
@@ -57,6 +58,7 @@ add_library(diaphane_render STATIC
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp
     src/GpuVolume.cpp
+    src/OffscreenRender.cpp
     src/ProgressiveRefinement.cpp
     src/ShaderSource.cpp
     ${embedded}

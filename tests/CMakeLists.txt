@@ -41,8 +41,16 @@ endif()
 if(TARGET diaphane_render)
     find_program(GLSLANG_VALIDATOR glslangValidator)
     add_executable(render_tests
+        render/ClassificationTableTest.cpp
+        render/ErrorTest.cpp
         render/GlTestSupport.cpp
         render/GpuVsCpuTest.cpp
+        render/LifetimeTest.cpp
+        render/PresentTest.cpp
+        render/ProgressiveTest.cpp
+        render/RendererTest.cpp
+        render/ShaderTest.cpp
+        render/UploadTest.cpp
     )
     target_link_libraries(render_tests PRIVATE diaphane_render diaphane_test_support
                           GTest::gtest_main diaphane_warnings)
@@ -50,6 +58,15 @@ if(TARGET diaphane_render)
         DIAPHANE_SHADER_DIR="${DIAPHANE_SHADER_DIR}"
         DIAPHANE_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
     gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+    if(TARGET diaphane-cli)
+        add_executable(render_cli_tests render/GpuCliTest.cpp)
+        target_link_libraries(render_cli_tests PRIVATE diaphane_test_support GTest::gtest_main
+                              diaphane_warnings)
+        target_compile_definitions(render_cli_tests PRIVATE
+            DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>")
+        add_dependencies(render_cli_tests diaphane-cli)
+        gtest_discover_tests(render_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+    endif()
 endif()
 
 # core/ stays free of Qt, OpenGL and VTK (its io/ readers aside).

@@ -7,8 +7,42 @@
 #include "core/Error.h"
 #include "core/PathTracer.h"
 #include "core/Phantoms.h"
+#include "render/GpuError.h"
+#include "render/OffscreenRender.h"
 
 namespace diaphane::cli {
+namespace {
+
+// --gpu: renders on the GPU and writes the PNG; false (after one line on stderr saying why)
+// when the GPU cannot, so the caller renders on the CPU instead.
+bool renderOnGpu(const Scene& scene, glm::ivec2 size, const RenderSettings& settings,
+                 const ToneMapping& tone, const std::string& out) {
+    if (!render::gpuRendersMethod(settings.method)) {
+        std::fprintf(stderr,
+                     "diaphane-cli: the GPU does not render method '%s'; rendering on the CPU\n",
+                     std::string(methodName(settings.method)).c_str());
+        return false;
+    }
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        const render::OffscreenResult r =
+            render::renderOffscreen(scene, scene.camera, size.x, size.y, settings);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        writePng(out, r.image, tone);
+        std::printf("%s\n", out.c_str());
+        std::fprintf(stderr, "rendered %dx%d with %s on the GPU (%s) in %.0f ms\n", size.x, size.y,
+                     std::string(methodName(settings.method)).c_str(), r.renderer.c_str(), ms);
+        return true;
+    } catch (const render::GpuError& e) {
+        std::fprintf(stderr, "diaphane-cli: GPU renderer unavailable (%s); rendering on the CPU\n",
+                     e.reason().c_str());
+        return false;
+    }
+}
+
+}  // namespace
 
 int runRender(const ArgList& argv) {
     std::set<std::string> valued = {"method",
@@ -30,7 +64,7 @@ int runRender(const ArgList& argv) {
                                     "spp",
                                     "seed",
                                     "max-depth"};
-    std::set<std::string> flags = {"no-jitter", "no-skipping", "packed", "no-boundaries"};
+    std::set<std::string> flags = {"no-jitter", "no-skipping", "packed", "no-boundaries", "gpu"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
     const Args args(argv, valued, flags);
@@ -77,6 +111,7 @@ int runRender(const ArgList& argv) {
         glm::vec3(float(args.getDouble("ambient", scene.lighting.ambient.x, 0.0, 1e6)));
     scene.camera.orbit(args.getDouble("azimuth", 0.0, -3600.0, 3600.0),
                        args.getDouble("elevation", 0.0, -90.0, 90.0));
+    if (args.flag("gpu") && renderOnGpu(scene, size, settings, tone, *out)) return 0;
     const auto start = std::chrono::steady_clock::now();
     Image image;
     double meanStandardError = -1.0;

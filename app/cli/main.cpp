@@ -19,6 +19,7 @@ void printUsage(FILE* to) {
                  "          --method unlit|phong|shadow|templates|pathtrace\n"
                  "          [--threads N] [--azimuth DEG] [--elevation DEG]\n"
                  "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
+                 "          [--gpu]  on the GPU (OpenGL 4.5, headless EGL), else the CPU\n"
                  "          [--light-dir X,Y,Z] [--ambient A]\n"
                  "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
                  "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"

@@ -151,9 +151,7 @@ EglOffscreenContext::EglOffscreenContext(const Options& o) {
                                      EGL_NONE};
         EGLContext ctx = eglCreateContext(c.display, config, EGL_NO_CONTEXT, attributes);
         if (ctx == EGL_NO_CONTEXT) {
-            why += c.name + ": no OpenGL " + std::to_string(o.major) + "." +
-                   std::to_string(o.minor) + " core context (" + eglErrorName(eglGetError()) +
-                   "); ";
+            why += c.name + ": eglCreateContext failed with " + eglErrorName(eglGetError()) + "; ";
             releaseDisplay(c.display);
             continue;
         }

@@ -223,6 +223,13 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
                        float(settings.shadowStepFactor * m.referenceStep * stepScale), 0.0f, 0.0f);
     f.switches = glm::ivec4(settings.emptySpaceSkipping ? 1 : 0,
                             settings.earlyRayTermination ? 1 : 0, stats ? 1 : 0, 0);
+    const Clipping& clip = settings.clipping;
+    // Infinite crop extents (the defaults) as large finite ones: the shader divides by them.
+    auto finite = [](glm::dvec3 v) { return glm::vec3(glm::clamp(v, -1e30, 1e30)); };
+    f.cropMin = glm::vec4(finite(clip.cropMin), clip.cropEnabled ? 1.0f : 0.0f);
+    f.cropMax = glm::vec4(finite(clip.cropMax), 0.0f);
+    f.planePoint = glm::vec4(glm::vec3(clip.planePoint), clip.planeEnabled ? 1.0f : 0.0f);
+    f.planeNormal = glm::vec4(glm::vec3(clip.planeNormal), 0.0f);
     m.frameUniforms.update(0, sizeof f, &f);
     if (stats) {
         const RayStatsBlock zero;
@@ -288,6 +295,7 @@ void GpuRayCaster::present(unsigned framebuffer, int x, int y, int width, int he
     glProgramUniform1f(program.id(), 0, tone.exposure);
     glProgramUniform3f(program.id(), 1, tone.background.r, tone.background.g, tone.background.b);
     glProgramUniform1i(program.id(), 2, tone.transparentBackground ? 1 : 0);
+    glProgramUniform4i(program.id(), 3, x, y, width, height);
     glBindTextureUnit(0, m.lastTarget->color().id());
     glBindVertexArray(m.vertexArray.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

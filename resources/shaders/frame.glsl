@@ -8,4 +8,8 @@ layout(std140, binding = 0) uniform FrameBlock {
     ivec4 uImage;      // xy: image size in pixels, z: jitter on
     vec4 uStep;        // x: ray step ds (mm), y: shadow ray step (mm)
     ivec4 uSwitches;   // x: empty-space skipping, y: early ray termination, z: count statistics
+    vec4 uCropMin;     // xyz: crop box corner, world mm, w: 1 = crop box on
+    vec4 uCropMax;     // xyz: the opposite corner
+    vec4 uPlanePoint;  // xyz: a point of the clipping plane, world mm, w: 1 = plane on
+    vec4 uPlaneNormal;  // xyz: the kept side's direction
 };

@@ -2,6 +2,7 @@
 // target stores the image top-down, so gl_FragCoord.y is the CPU's pixel row.
 #include "camera.glsl"
 #include "classification.glsl"
+#include "clipping.glsl"
 #include "compositing.glsl"
 #include "empty_space.glsl"
 #include "random.glsl"
@@ -16,6 +17,7 @@ vec4 castRay(Ray ray, float jitter) {
     const vec3 d = mat3(uVoxelFromWorld) * ray.direction;
     float t0, t1;
     if (!clipToBox(o, d, vec3(-0.5), vec3(uDims.xyz) - 0.5, t0, t1)) return vec4(0.0);
+    if (!clipRay(ray.origin, ray.direction, t0, t1)) return vec4(0.0);
     const float ds = uStep.x;
     vec3 C = vec3(0.0);
     float T = 1.0;

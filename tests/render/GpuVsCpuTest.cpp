@@ -16,11 +16,15 @@ namespace {
 
 using render::GpuRayCaster;
 
-// Float on the GPU against double on the CPU, and hardware trilinear filtering against the
-// CPU's: per-pixel differences stay far below one 8-bit level (1/255 = 3.9e-3) except at a few
-// silhouette and gradient-threshold pixels.
-constexpr double kRmseTolerance = 2e-3;
-constexpr double kMaxTolerance = 5e-2;
+// Tolerances, linear RGBA. Scalar data: float on the GPU against double on the CPU and the
+// texture unit's trilinear filter against VolumeSampler's leave differences around 1e-5, so
+// RMSE 1e-4 and max 2e-3 (half an 8-bit level) catch any real mismatch. Colour data: the
+// sRGB8 texture is decoded by the texture unit (Mesa's approximation of the sRGB curve) where
+// the CPU uses the exact curve, worth up to about 1e-3; RMSE 1e-3 and max 4e-3 (one 8-bit level).
+constexpr double kScalarRmse = 1e-4;
+constexpr double kScalarMax = 2e-3;
+constexpr double kColorRmse = 1e-3;
+constexpr double kColorMax = 4e-3;
 constexpr int kImageSize = 64;
 constexpr int kPhantomSize = 48;
 
@@ -39,7 +43,8 @@ TEST_P(GpuMatchesCpu, WithinTolerance) {
     const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
     const std::string name =
         "gpu-" + phantom + (color ? "-color-" : "-scalar-") + std::string(methodName(method));
-    test::expectImagesClose(name, actual, expected, kRmseTolerance, kMaxTolerance);
+    test::expectImagesClose(name, actual, expected, color ? kColorRmse : kScalarRmse,
+                            color ? kColorMax : kScalarMax);
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {

@@ -15,7 +15,11 @@ public:
     /// Objects of one kind created by a wrapper and not yet deleted.
     static int count(GlObjectKind kind) { return counts_[index(kind)].load(); }
     /// All kinds together.
-    static int total();
+    static int total() {
+        int n = 0;
+        for (const auto& c : counts_) n += c.load();
+        return n;
+    }
 
     static void created(GlObjectKind kind) { counts_[index(kind)].fetch_add(1); }
     static void destroyed(GlObjectKind kind) { counts_[index(kind)].fetch_sub(1); }

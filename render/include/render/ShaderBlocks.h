@@ -40,6 +40,10 @@ struct FrameBlock {  // frame.glsl
     glm::ivec4 image{0};
     glm::vec4 step{0.0f};
     glm::ivec4 switches{0};
+    glm::vec4 cropMin{0.0f};
+    glm::vec4 cropMax{0.0f};
+    glm::vec4 planePoint{0.0f};
+    glm::vec4 planeNormal{0.0f};
 };
 
 struct VolumeBlock {  // volume.glsl
@@ -72,7 +76,7 @@ struct RayStatsBlock {  // stats.glsl (std430)
     std::uint32_t skippedBlocks = 0;
 };
 
-static_assert(sizeof(FrameBlock) == 8 * 16);
+static_assert(sizeof(FrameBlock) == 12 * 16);
 static_assert(sizeof(VolumeBlock) == 2 * 64 + 4 * 16);
 static_assert(sizeof(LightingBlock) == 2 * 16 + kMaxLights * 3 * 16);
 
