@@ -23,12 +23,16 @@ set(DIAPHANE_SHADER_FILES
     raycast.glsl
     raycast_phong.frag
     raycast_shadow.frag
+    raycast_templates.frag
     raycast_unlit.frag
     shade.glsl
     shadow.glsl
     stats.glsl
+    template_data.glsl
+    templates.glsl
     tone_mapping.glsl
     volume.glsl
+    work.glsl
 )
 set(DIAPHANE_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
 set(shader_paths ${DIAPHANE_SHADER_FILES})
@@ -57,6 +61,7 @@ add_library(diaphane_render STATIC
     src/GpuClassification.cpp
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp
+    src/GpuTemplates.cpp
     src/GpuVolume.cpp
     src/OffscreenRender.cpp
     src/ProgressiveRefinement.cpp

@@ -9,6 +9,7 @@ const std::vector<GpuProgramSpec>& GpuPrograms::specs() {
         {"raycast_unlit", {"fullscreen.vert", "raycast_unlit.frag"}},
         {"raycast_phong", {"fullscreen.vert", "raycast_phong.frag"}},
         {"raycast_shadow", {"fullscreen.vert", "raycast_shadow.frag"}},
+        {"raycast_templates", {"fullscreen.vert", "raycast_templates.frag"}},
         {"present", {"fullscreen.vert", "present.frag"}},
         {"block_ranges", {"block_ranges.comp"}},
         {"block_visibility", {"block_visibility.comp"}},

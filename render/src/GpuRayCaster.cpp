@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/Error.h"
+#include "core/TemplateLibrary.h"
 #include "render/GlBuffer.h"
 #include "render/GlDebugLog.h"
 #include "render/GlErrors.h"
@@ -19,6 +20,7 @@
 #include "render/GpuClassification.h"
 #include "render/GpuError.h"
 #include "render/GpuPrograms.h"
+#include "render/GpuTemplates.h"
 #include "render/GpuVolume.h"
 #include "render/ShaderBlocks.h"
 
@@ -36,6 +38,21 @@ bool someContextIsCurrent() {
     // Ask EGL first: asking GLX loads libGL, which a pure EGL host does not need.
     if (eglGetCurrentContext() != EGL_NO_CONTEXT) return true;
     return glXGetCurrentContext() != nullptr;
+}
+
+// work.glsl: llvmpipe's limit is 65535 loop iterations per invocation, shared by the 8 pixels
+// of a SIMD batch; 8000 per pixel leaves room for the batch's largest sample on top. Halved
+// (down to kMinWork) whenever the sentinel loop reports a cut, and kept for later frames.
+constexpr int kDefaultLimitedWork = 8000;
+constexpr int kMinWork = 64;
+constexpr int kUnlimitedWork = 1 << 30;
+constexpr int kMaxPasses = 1 << 16;
+
+bool driverCutsLoops() {
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = r ? r : "";
+    return renderer.find("llvmpipe") != std::string::npos ||
+           renderer.find("softpipe") != std::string::npos;
 }
 
 std::string mib(std::size_t bytes) {
@@ -77,17 +94,29 @@ struct GpuRayCaster::Impl {
     std::shared_ptr<const Volume> volume;
     double referenceStep = 1.0;
     Classification classification;
+    Histogram histogram;  // for which materials need templates, as CpuRayCaster
+    TemplateLibrary templateLibrary;
+    TemplateLibrary::UpdateStats templateUpdate;
     GpuUploadCounts uploads;
     GpuPrograms programs;
     std::optional<GpuVolume> gpuVolume;
     std::optional<GpuClassification> gpuClassification;
+    std::optional<GpuTemplates> gpuTemplates;
     GlBuffer frameUniforms;
     GlBuffer lightingUniforms;
     GlBuffer statsBuffer;
     GlVertexArray vertexArray;
-    GlFramebuffer fullTarget;
-    GlFramebuffer previewTarget;
+    // A frame and the ray state a multi-pass frame keeps between its passes.
+    struct Target {
+        GlFramebuffer frame;
+        GlTexture rayColor;   // RGBA32F: C, T
+        GlTexture rayCursor;  // RG32F: segment start, lattice index
+    };
+    Target fullTarget;
+    Target previewTarget;
     const GlFramebuffer* lastTarget = nullptr;
+    bool checkPasses = false;  // read back after each pass whether rays remain or loops were cut
+    int workPerPass = kUnlimitedWork;
     RenderQuality lastQuality = RenderQuality::Full;
     int debugErrorsSeen = 0;
 
@@ -103,13 +132,67 @@ struct GpuRayCaster::Impl {
         throw GpuError("OpenGL error while " + std::string(during) + ": " + what);
     }
 
-    GlFramebuffer& targetFor(RenderQuality q, glm::ivec2 size) {
-        GlFramebuffer& t = q == RenderQuality::Full ? fullTarget : previewTarget;
-        if (!t || t.width() != size.x || t.height() != size.y) {
-            t = GlFramebuffer::create(size.x, size.y, GL_RGBA32F, "the frame");
-            t.color().setSampling(GL_LINEAR);  // present() stretches previews
+    Target& targetFor(RenderQuality q, glm::ivec2 size) {
+        Target& t = q == RenderQuality::Full ? fullTarget : previewTarget;
+        if (!t.frame || t.frame.width() != size.x || t.frame.height() != size.y) {
+            t = Target{};
+            t.frame = GlFramebuffer::create(size.x, size.y, GL_RGBA32F, "the frame");
+            t.frame.color().setSampling(GL_LINEAR);  // present() stretches previews
+            const glm::ivec3 s(size, 1);
+            t.rayColor = GlTexture::create(GL_TEXTURE_2D, GL_RGBA32F, s, "the ray colour state");
+            t.rayCursor = GlTexture::create(GL_TEXTURE_2D, GL_RG32F, s, "the ray cursor state");
         }
         return t;
+    }
+
+    struct Passes {
+        RayStatsBlock stats;
+        int count = 0;
+    };
+
+    // The frame's draws: one pass where loops are unlimited; elsewhere passes until every ray
+    // is finished, starting over with half the work per pass if the driver cut a loop. Reads
+    // the counters back only when it must (checking passes, or statistics asked for), so a
+    // desktop GPU renders without a stall.
+    Passes drawPasses(const GlProgram& program, bool wantStats) {
+        for (;;) {
+            Passes out;
+            bool cut = false;
+            for (int pass = 0;; ++pass) {
+                const RayStatsBlock zero;
+                statsBuffer.update(0, sizeof zero, &zero);
+                glProgramUniform1i(program.id(), binding::kPassLocation, pass);
+                glProgramUniform1i(program.id(), binding::kWorkBudgetLocation, workPerPass);
+                glProgramUniform1i(program.id(), binding::kSentinelTripsLocation, 2);
+                glDrawArrays(GL_TRIANGLES, 0, 3);
+                ++out.count;
+                if (!checkPasses && !wantStats) break;
+                glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+                RayStatsBlock s;
+                glGetNamedBufferSubData(statsBuffer.id(), 0, sizeof s, &s);
+                out.stats.samples += s.samples;
+                out.stats.skippedBlocks += s.skippedBlocks;
+                out.stats.photonsRead += s.photonsRead;
+                if (!checkPasses) break;
+                if (s.loopsCut) {
+                    cut = true;
+                    break;
+                }
+                if (s.unfinishedRays == 0) break;
+                if (out.count >= kMaxPasses) {
+                    throw GpuError("a frame did not finish in " + std::to_string(kMaxPasses) +
+                                   " passes");
+                }
+                glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+            }
+            if (!cut) return out;
+            if (workPerPass <= kMinWork) {
+                throw GpuError(
+                    "one ray sample needs more shader loop iterations than this OpenGL driver "
+                    "runs in a shader invocation (llvmpipe stops at 65535)");
+            }
+            workPerPass = std::max(kMinWork, workPerPass / 2);
+        }
     }
 };
 
@@ -140,6 +223,7 @@ GpuRayCaster::GpuRayCaster(const Scene& scene, const GpuRayCasterOptions& option
     drainGlErrors();  // the host's, not ours
     m.volume = scene.volume;
     m.referenceStep = scene.referenceStepMm();
+    m.histogram = scene.volume->histogram(Classification::kTableSize);
 
     checkFreeMemory(*scene.volume);
     m.gpuVolume.emplace(*scene.volume);
@@ -149,11 +233,19 @@ GpuRayCaster::GpuRayCaster(const Scene& scene, const GpuRayCasterOptions& option
     ++m.uploads.blockRangeBuilds;
 
     m.gpuClassification.emplace();
+    m.gpuTemplates.emplace();
     m.frameUniforms = GlBuffer::create(sizeof(FrameBlock), nullptr, "the frame uniform block");
     m.lightingUniforms =
         GlBuffer::create(sizeof(LightingBlock), nullptr, "the lighting uniform block");
     m.statsBuffer = GlBuffer::create(sizeof(RayStatsBlock), nullptr, "the statistics buffer");
     m.vertexArray = GlVertexArray::create();
+    if (options.workPerPass > 0) {
+        m.checkPasses = true;
+        m.workPerPass = options.workPerPass;
+    } else if (driverCutsLoops()) {
+        m.checkPasses = true;
+        m.workPerPass = kDefaultLimitedWork;
+    }
     setLighting(scene.lighting);
     setClassification(scene.transferFunction, scene.materials);
     m.checkErrors("uploading the scene");
@@ -170,6 +262,13 @@ void GpuRayCaster::setClassification(const TransferFunction& tf,
     ++m.uploads.tableUploads;
     m.gpuClassification->computeBlockVisibility(m.programs.get("block_visibility"), *m.gpuVolume);
     ++m.uploads.blockVisibilityBuilds;
+    // Templates as CpuRayCaster keeps them: only materials whose parameters changed regenerate,
+    // and only then do photons go to the GPU.
+    m.templateUpdate = m.templateLibrary.update(materials, m.histogram, tf);
+    bool photons = false;
+    m.uploads.templateBytes += m.gpuTemplates->upload(m.templateLibrary.current(), m.classification,
+                                                      m.referenceStep, &photons);
+    if (photons) ++m.uploads.templateUploads;
     m.checkErrors("uploading the classification");
 }
 
@@ -195,7 +294,7 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
                           const RenderSettings& settings, RenderQuality quality,
                           GpuFrameStats* stats) {
     Impl& m = *impl_;
-    if (settings.method == Method::PathTrace || settings.method == Method::Templates) {
+    if (!gpuRendersMethod(settings.method)) {
         throw Error("the GPU ray caster does not render method '" +
                     std::string(methodName(settings.method)) + "'");
     }
@@ -206,7 +305,7 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
                           std::max(1, int(std::ceil(height * scale))));
     const double stepScale = preview ? m.options.previewStepMultiplier : 1.0;
     const GlProgram& program = m.programs.get(GpuPrograms::raycastName(settings.method));
-    GlFramebuffer& target = m.targetFor(quality, size);
+    Impl::Target& target = m.targetFor(quality, size);
 
     FrameBlock f;
     const bool ortho = camera.projection == Projection::Orthographic;
@@ -231,17 +330,18 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
     f.planePoint = glm::vec4(glm::vec3(clip.planePoint), clip.planeEnabled ? 1.0f : 0.0f);
     f.planeNormal = glm::vec4(glm::vec3(clip.planeNormal), 0.0f);
     m.frameUniforms.update(0, sizeof f, &f);
-    if (stats) {
-        const RayStatsBlock zero;
-        m.statsBuffer.update(0, sizeof zero, &zero);
-    }
 
     glBindBufferBase(GL_UNIFORM_BUFFER, binding::kFrameBlock, m.frameUniforms.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, binding::kLightingBlock, m.lightingUniforms.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::kRayStatsBlock, m.statsBuffer.id());
     m.gpuVolume->bind();
     m.gpuClassification->bind();
-    glBindFramebuffer(GL_FRAMEBUFFER, target.id());
+    if (settings.method == Method::Templates) m.gpuTemplates->bind(settings);
+    glBindImageTexture(binding::kRayColorImage, target.rayColor.id(), 0, GL_FALSE, 0, GL_READ_WRITE,
+                       GL_RGBA32F);
+    glBindImageTexture(binding::kRayCursorImage, target.rayCursor.id(), 0, GL_FALSE, 0,
+                       GL_READ_WRITE, GL_RG32F);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.frame.id());
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
@@ -249,15 +349,15 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
     glDisable(GL_CULL_FACE);
     glUseProgram(program.id());
     glBindVertexArray(m.vertexArray.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    m.lastTarget = &target;
+    const Impl::Passes passes = m.drawPasses(program, stats != nullptr);
+    m.lastTarget = &target.frame;
     m.lastQuality = quality;
     if (stats) {
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        RayStatsBlock s;
-        glGetNamedBufferSubData(m.statsBuffer.id(), 0, sizeof s, &s);
-        stats->samples = s.samples;
-        stats->skippedBlocks = s.skippedBlocks;
+        stats->samples = passes.stats.samples;
+        stats->skippedBlocks = passes.stats.skippedBlocks;
+        stats->photonsRead = passes.stats.photonsRead;
+        stats->passes = passes.count;
+        stats->workPerPass = m.checkPasses ? m.workPerPass : 0;
     }
     m.checkErrors("rendering a frame");
 }
@@ -342,13 +442,28 @@ const GpuUploadCounts& GpuRayCaster::uploads() const { return impl_->uploads; }
 
 const Classification& GpuRayCaster::classification() const { return impl_->classification; }
 
+const TemplateLibrary& GpuRayCaster::templateLibrary() const { return impl_->templateLibrary; }
+
+const TemplateLibrary::UpdateStats& GpuRayCaster::lastTemplateUpdate() const {
+    return impl_->templateUpdate;
+}
+
+std::size_t GpuRayCaster::templatePackedBytes() const { return impl_->gpuTemplates->packedBytes(); }
+
+bool gpuRendersMethod(Method method) {
+    return method == Method::Unlit || method == Method::Phong || method == Method::Shadow ||
+           method == Method::Templates;
+}
+
 std::size_t GpuRayCaster::gpuBytes() const {
     const Impl& m = *impl_;
     std::size_t n = m.gpuVolume->gpuBytes() + m.gpuClassification->gpuBytes() +
-                    m.frameUniforms.byteCount() + m.lightingUniforms.byteCount() +
-                    m.statsBuffer.byteCount();
-    if (m.fullTarget) n += m.fullTarget.color().byteCount();
-    if (m.previewTarget) n += m.previewTarget.color().byteCount();
+                    m.gpuTemplates->gpuBytes() + m.frameUniforms.byteCount() +
+                    m.lightingUniforms.byteCount() + m.statsBuffer.byteCount();
+    for (const Impl::Target* t : {&m.fullTarget, &m.previewTarget}) {
+        if (!t->frame) continue;
+        n += t->frame.color().byteCount() + t->rayColor.byteCount() + t->rayCursor.byteCount();
+    }
     return n;
 }
 

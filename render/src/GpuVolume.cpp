@@ -42,6 +42,7 @@ GpuVolume::GpuVolume(const Volume& volume, int blockSize) {
     const glm::ivec3 dims = volume.dims();
     const glm::dvec3 spacing = volume.spacing();
     block_.voxelFromWorld = glm::mat4(volume.voxelFromWorld());
+    block_.worldFromVoxel = glm::mat4(volume.worldFromVoxel());
     // The sampler's gradient is per mm along the voxel axes; the linear part of worldFromVoxel
     // is direction x diag(spacing), so dividing by the spacing leaves the rotation.
     const glm::dmat3 worldFromVoxelLinear(volume.worldFromVoxel());

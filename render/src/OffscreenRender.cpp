@@ -5,10 +5,6 @@
 
 namespace diaphane::render {
 
-bool gpuRendersMethod(Method method) {
-    return method == Method::Unlit || method == Method::Phong || method == Method::Shadow;
-}
-
 OffscreenResult renderOffscreen(const Scene& scene, const Camera& camera, int width, int height,
                                 const RenderSettings& settings) {
     // A release context: the debug callback still reports errors, without the debug layer's cost.

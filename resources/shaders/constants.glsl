@@ -13,3 +13,8 @@ const float kShadowMaxOpticalDepth = 20.0;
 const int kMaxLights = 8;
 // A ray never takes more segments than this, whatever its length (a guard, never reached).
 const int kMaxSegments = 1 << 20;
+// core/RenderSettings.h, namespace templates.
+const int kRotations = 8;
+const int kChoiceCellsPerVoxel = 4;
+// TemplateEstimator stops the thin-part test once the optical depth passes this.
+const float kTemplateMaxOpticalDepth = 30.0;

@@ -1,5 +1,7 @@
 // Front-to-back ray casting, one ray per pixel: the GPU twin of CpuRayCaster::castRay. The
-// target stores the image top-down, so gl_FragCoord.y is the CPU's pixel row.
+// target stores the image top-down, so gl_FragCoord.y is the CPU's pixel row. A ray may span
+// several passes (work.glsl): its colour, transmittance and place on the lattice are kept in
+// two images between passes.
 #include "camera.glsl"
 #include "classification.glsl"
 #include "clipping.glsl"
@@ -9,59 +11,79 @@
 #include "ray_box.glsl"
 #include "shade.glsl"
 #include "stats.glsl"
+#include "work.glsl"
+
+layout(rgba32f, binding = 2) uniform image2D uRayColor;   // rgb: C, a: T
+layout(rg32f, binding = 3) uniform image2D uRayCursor;    // x: segment start a, y: lattice n
 
 layout(location = 0) out vec4 fragColor;
 
-vec4 castRay(Ray ray, float jitter) {
+struct RayState {
+    vec3 C;   // colour so far
+    float T;  // transmittance so far
+    float a;  // start of the next segment, mm along the ray
+    int n;    // index of the next lattice point
+};
+
+// Marches from the state's segment until the ray ends or the pass's work is spent; true when
+// the ray is finished.
+bool castRay(Ray ray, float jitter, inout RayState s) {
     const vec3 o = (uVoxelFromWorld * vec4(ray.origin, 1.0)).xyz;
     const vec3 d = mat3(uVoxelFromWorld) * ray.direction;
     float t0, t1;
-    if (!clipToBox(o, d, vec3(-0.5), vec3(uDims.xyz) - 0.5, t0, t1)) return vec4(0.0);
-    if (!clipRay(ray.origin, ray.direction, t0, t1)) return vec4(0.0);
+    if (!clipToBox(o, d, vec3(-0.5), vec3(uDims.xyz) - 0.5, t0, t1)) return true;
+    if (!clipRay(ray.origin, ray.direction, t0, t1)) return true;
     const float ds = uStep.x;
-    vec3 C = vec3(0.0);
-    float T = 1.0;
-    // Segments between lattice points t0 + (jitter + n) ds, each sampled at its midpoint and
-    // weighted by its own length, so a homogeneous medium gives exactly exp(-sigma_t L).
-    int n = t0 + jitter * ds > t0 ? 0 : 1;
-    float a = t0;
-    for (int guard = 0; a < t1 && guard < kMaxSegments; ++guard) {
-        const float next = t0 + (jitter + float(n)) * ds;
+    if (uPass == 0) {
+        // Segments between lattice points t0 + (jitter + n) ds, each sampled at its midpoint
+        // and weighted by its own length: a homogeneous medium gives exactly exp(-sigma_t L).
+        s.a = t0;
+        s.n = t0 + jitter * ds > t0 ? 0 : 1;
+    }
+    while (s.a < t1) {
+        if (uSwitches.y != 0 && s.T < kTerminationTransmittance) return true;
+        if (outOfWork()) return false;
+        spend(1);
+        const float next = t0 + (jitter + float(s.n)) * ds;
         const float b = min(next, t1);
-        const float tm = 0.5 * (a + b);
+        const float tm = 0.5 * (s.a + b);
         const vec3 p = o + tm * d;
         const ivec3 block = blockAt(p);
         if (uSwitches.x != 0 && !blockVisible(block)) {
             // Jump to the last lattice point before the block's exit.
             const float tExit = blockExit(o, d, block, t1);
             countSkippedBlock();
-            if (tExit > next) {
-                const int k = int(floor((tExit - next) / ds));
-                a = t0 + (jitter + float(n + k)) * ds;
-                n += k + 1;
-            } else {
-                a = b;
-                ++n;
-            }
+            const int k = tExit > next ? int(floor((tExit - next) / ds)) : -1;
+            s.a = k >= 0 ? t0 + (jitter + float(s.n + k)) * ds : b;
+            s.n += k >= 0 ? k + 1 : 1;
             continue;
         }
         const Optics optics = lookup(scalar(p));
         countSample();
         if (optics.sigmaT > 0.0) {
             const vec3 world = ray.origin + tm * ray.direction;
-            const Sample s = Sample(p, world, -ray.direction, optics.color * color(p),
-                                    optics.material, T);
-            composite(C, T, optics.sigmaT * (b - a), shade(s));
-            if (uSwitches.y != 0 && T < kTerminationTransmittance) break;
+            const Sample smp = Sample(p, world, -ray.direction, optics.color * color(p),
+                                      optics.material, s.T);
+            composite(s.C, s.T, optics.sigmaT * (b - s.a), shade(smp));
         }
-        a = b;
-        ++n;
+        s.a = b;
+        ++s.n;
     }
-    return vec4(C, 1.0 - T);
+    return true;
 }
 
 void main() {
     const ivec2 pixel = ivec2(gl_FragCoord.xy);
+    RayState s = RayState(vec3(0.0), 1.0, 0.0, 0);
+    if (uPass > 0) {
+        const vec4 c = imageLoad(uRayColor, pixel);
+        const vec2 cursor = imageLoad(uRayCursor, pixel).xy;
+        s = RayState(c.rgb, c.a, cursor.x, int(cursor.y));
+    }
     const float jitter = uImage.z != 0 ? pixelJitter(pixel) : 0.5;
-    fragColor = castRay(rayThrough(vec2(pixel) + 0.5), jitter);
+    if (!castRay(rayThrough(vec2(pixel) + 0.5), jitter, s)) countUnfinishedRay();
+    imageStore(uRayColor, pixel, vec4(s.C, s.T));
+    imageStore(uRayCursor, pixel, vec4(s.a, float(s.n), 0.0, 0.0));
+    if (loopsWereCut()) reportLoopsCut();
+    fragColor = vec4(s.C, 1.0 - s.T);
 }

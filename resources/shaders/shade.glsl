@@ -2,6 +2,7 @@
 // albedo x ambient plus, per light, radiance x scatteredLight (METHOD.md §7). Each method's
 // stage file defines scatteredLight: albedo x S, or the template estimate.
 #include "lights.glsl"
+#include "work.glsl"
 
 struct Sample {
     vec3 voxel;    // voxel coordinates
@@ -17,6 +18,7 @@ vec3 scatteredLight(int light, Sample s);
 vec3 shade(Sample s) {
     vec3 result = s.albedo * uAmbient.rgb;
     for (int i = 0; i < uLightCount.x; ++i) {
+        spend(1);
         result += radianceAt(i, s.world) * scatteredLight(i, s);
     }
     return result;

@@ -5,6 +5,7 @@
 #include "lights.glsl"
 #include "ray_box.glsl"
 #include "volume.glsl"
+#include "work.glsl"
 
 float transmittanceToLight(vec3 world, int light, float dsMm) {
     const vec3 o = (uVoxelFromWorld * vec4(world, 1.0)).xyz;
@@ -17,6 +18,7 @@ float transmittanceToLight(vec3 world, int light, float dsMm) {
         const float a = t0 + float(n) * dsMm;
         if (!(a < t1 && tau < kShadowMaxOpticalDepth)) break;
         const float b = min(a + dsMm, t1);
+        spend(1);
         tau += lookup(scalar(o + (0.5 * (a + b)) * d)).sigmaT * (b - a);
     }
     return exp(-tau);

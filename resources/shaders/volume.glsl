@@ -4,6 +4,7 @@
 // texel back to scalar units.
 layout(std140, binding = 1) uniform VolumeBlock {
     mat4 uVoxelFromWorld;           // world mm -> voxel coordinates
+    mat4 uWorldFromVoxel;           // voxel coordinates -> world mm
     mat4 uWorldFromVoxelGradient;   // upper 3x3: per-mm voxel-axis gradient -> world gradient
     ivec4 uDims;                    // xyz: voxels, w: 1 for colour data
     ivec4 uBlockDims;               // xyz: empty-space blocks, w: block size in voxels

@@ -21,13 +21,18 @@ protected:
 };
 
 struct ImageDifference {
-    double rmse = 0.0;           ///< over RGBA, linear
-    double maxDifference = 0.0;  ///< largest channel difference, linear
+    double rmse = 0.0;           ///< over RGBA, linear, of the pixels within maxTolerance
+    double maxDifference = 0.0;  ///< largest channel difference, linear, over all pixels
+    int outliers = 0;            ///< pixels with a channel beyond maxTolerance
+    double allRmse = 0.0;        ///< RMSE over every pixel, outliers included
 };
 
-/// Compares the GPU image with the CPU reference, prints both measures under `name`, and on
-/// failure of either tolerance writes name-actual/-expected/-diff PNGs.
+/// Compares the GPU image with the CPU reference as Filament's render diffs do: at most
+/// outlierFraction of the pixels may have a channel differing by more than maxTolerance, and
+/// the other pixels' RMSE must be within rmseTolerance. Prints the measures under `name` and on
+/// failure writes name-actual/-expected/-diff PNGs.
 ImageDifference expectImagesClose(const std::string& name, const Image& gpu, const Image& cpu,
-                                  double rmseTolerance, double maxTolerance);
+                                  double rmseTolerance, double maxTolerance,
+                                  double outlierFraction = 0.0);
 
 }  // namespace diaphane::test

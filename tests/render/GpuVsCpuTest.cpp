@@ -1,5 +1,6 @@
 // The GPU ray caster against the CPU reference, image for image: every method on every phantom,
-// scalar and colour, at 64x64 on 48-voxel phantoms (llvmpipe is slow).
+// scalar and colour, at 64x64 on 48-voxel phantoms (llvmpipe is slow). Templates also with the
+// paper's 32-bit packed photons and with the template options switched away from defaults.
 
 #include <gtest/gtest.h>
 
@@ -25,6 +26,15 @@ constexpr double kScalarRmse = 1e-4;
 constexpr double kScalarMax = 2e-3;
 constexpr double kColorRmse = 1e-3;
 constexpr double kColorMax = 4e-3;
+// Templates: a sample's estimate has thresholds in it (early photon termination compares
+// energy x ray transmittance with 0.02; a photon's material decides whether its energy is
+// scaled by an opacity ratio up to 18), and the GPU's float transmittance and positions sit a
+// few ulps from the CPU's doubles. Where a front sample straddles one of them the pixel differs
+// visibly (0.24 seen with packed photons, whose quantized energies tie). So, as Filament's
+// render diffs allow: at most 1% of the pixels beyond 1e-2, the others as tight as above.
+constexpr double kTemplatesScalarRmse = 2e-4;
+constexpr double kTemplatesMax = 1e-2;
+constexpr double kTemplatesOutliers = 0.01;
 constexpr int kImageSize = 64;
 constexpr int kPhantomSize = 48;
 
@@ -43,8 +53,12 @@ TEST_P(GpuMatchesCpu, WithinTolerance) {
     const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
     const std::string name =
         "gpu-" + phantom + (color ? "-color-" : "-scalar-") + std::string(methodName(method));
-    test::expectImagesClose(name, actual, expected, color ? kColorRmse : kScalarRmse,
-                            color ? kColorMax : kScalarMax);
+    const bool templates = method == Method::Templates;
+    const double rmseTolerance =
+        color ? kColorRmse : (templates ? kTemplatesScalarRmse : kScalarRmse);
+    const double maxTolerance = templates ? kTemplatesMax : (color ? kColorMax : kScalarMax);
+    test::expectImagesClose(name, actual, expected, rmseTolerance, maxTolerance,
+                            templates ? kTemplatesOutliers : 0.0);
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
@@ -52,11 +66,56 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) {
     return phantom + (color ? "Color" : "Scalar") + std::string(methodName(method));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Phantoms, GpuMatchesCpu,
-    ::testing::Combine(::testing::Values("head", "hand", "slab"), ::testing::Bool(),
-                       ::testing::Values(Method::Unlit, Method::Phong, Method::Shadow)),
-    caseName);
+INSTANTIATE_TEST_SUITE_P(Phantoms, GpuMatchesCpu,
+                         ::testing::Combine(::testing::Values("head", "hand", "slab"),
+                                            ::testing::Bool(),
+                                            ::testing::Values(Method::Unlit, Method::Phong,
+                                                              Method::Shadow, Method::Templates)),
+                         caseName);
+
+class GpuTemplatesMatchCpu : public test::GlTest {};
+
+TEST_F(GpuTemplatesMatchCpu, WithPackedPhotonsAndOtherOptions) {
+    struct Variant {
+        const char* name;
+        void (*change)(RenderSettings&);
+    };
+    const Variant variants[] = {
+        {"packed", [](RenderSettings& s) { s.packedTemplates = true; }},
+        {"one-template-no-thin-part",
+         [](RenderSettings& s) {
+             s.templatesPerSample = 1;
+             s.thinPartMultiple = 1.0f;
+         }},
+        {"every-photon-no-boundaries",
+         [](RenderSettings& s) {
+             s.earlyPhotonThreshold = 0.0f;
+             s.templateBoundaries = false;
+         }},
+    };
+    for (const char* phantom : {"head", "hand"}) {
+        const Scene scene = makePhantom(phantom, {false, 40});
+        const CpuRayCaster cpu(scene);
+        GpuRayCaster gpu(scene);
+        for (const Variant& v : variants) {
+            RenderSettings settings;
+            settings.method = Method::Templates;
+            v.change(settings);
+            RayCastStats cpuStats;
+            render::GpuFrameStats gpuStats;
+            const Image expected = cpu.render(scene.camera, 48, 48, settings, &cpuStats);
+            const Image actual = gpu.renderImage(scene.camera, 48, 48, settings,
+                                                 render::RenderQuality::Full, &gpuStats);
+            test::expectImagesClose(std::string("gpu-") + phantom + "-templates-" + v.name, actual,
+                                    expected, kTemplatesScalarRmse, kTemplatesMax,
+                                    kTemplatesOutliers);
+            // The same photons are read, up to the few samples whose template choice differs.
+            EXPECT_NEAR(double(gpuStats.photonsRead), double(cpuStats.templates.photonsRead),
+                        1e-3 * double(cpuStats.templates.photonsRead))
+                << v.name;
+        }
+    }
+}
 
 }  // namespace
 }  // namespace diaphane

@@ -155,6 +155,43 @@ TEST_F(GpuRenderer, SlabOpacityIsBeerLambert) {
     }
 }
 
+// 12000 segments per ray, each with a shadow ray of 24 steps: 300000 loop iterations a pixel,
+// far past the 65535 llvmpipe runs per shader invocation. The frame is split into passes that
+// resume each ray, so it still equals the CPU's; forced to an oversized budget, the renderer
+// sees the driver cut its loops and halves the budget until it does not.
+TEST_F(GpuRenderer, LongRaysSpanPassesAndStillMatchTheCpu) {
+    Scene scene = makePhantom("slab", {false, 96});
+    scene.materials[0].opacity = 1e-4f;
+    Camera c;
+    c.projection = Projection::Orthographic;
+    c.distance = 400.0;
+    c.elevationDeg = 90.0;
+    c.orthoHeight = 4.0;
+    RenderSettings rs;
+    rs.method = Method::Shadow;
+    rs.stepFactor = 0.002;
+    const Image expected = CpuRayCaster(scene).render(c, 4, 4, rs);
+    const bool llvmpipe =
+        GpuRayCaster(scene).contextDescription().find("llvmpipe") != std::string::npos;
+    for (int forced : {0, 1 << 20}) {
+        render::GpuRayCasterOptions options;
+        options.workPerPass = forced;
+        GpuRayCaster gpu(scene, options);
+        GpuFrameStats stats;
+        const Image actual = gpu.renderImage(c, 4, 4, rs, render::RenderQuality::Full, &stats);
+        std::printf("[ passes   ] forced budget %d: %d passes of %d loop iterations\n", forced,
+                    stats.passes, stats.workPerPass);
+        // 12000 float products of the transmittance against the CPU's doubles: about
+        // 12000 ulps, 7e-4 relative, so the tolerance is looser than for ordinary rays.
+        test::expectImagesClose("gpu-slab-long-rays-" + std::to_string(forced), actual, expected,
+                                1e-3, 2e-3);
+        if (llvmpipe) {
+            EXPECT_GT(stats.passes, 1);
+            EXPECT_LT(stats.workPerPass, 65535) << "a cut loop must shrink the budget";
+        }
+    }
+}
+
 TEST_F(GpuRenderer, RejectsMethodsItDoesNotRender) {
     const Scene scene = makePhantom("slab", {false, 8});
     GpuRayCaster gpu(scene);

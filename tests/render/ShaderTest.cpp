@@ -121,6 +121,8 @@ TEST(Shaders, ConstantsEqualTheCppOnes) {
         {"kGradientHigh", raycast::kGradientHigh},
         {"kTableSize", Classification::kTableSize},
         {"kMaxLights", kMaxLights},
+        {"kRotations", templates::kRotations},
+        {"kChoiceCellsPerVoxel", templates::kChoiceCellsPerVoxel},
     };
     const std::string text(shaderFileText("constants.glsl"));
     const std::regex decl(R"(const\s+(float|int)\s+(\w+)\s*=\s*([^;]+);)");
@@ -189,6 +191,43 @@ TEST_F(ShadersOnContext, BlocksAndBindingsMatchTheCppSide) {
     EXPECT_EQ(samplerUnit(visibility, "uVisibleCount"), binding::kVisibleCount);
     const GlProgram& colorProgram = programs.get("raycast_unlit");
     EXPECT_EQ(samplerUnit(colorProgram, "uVolumeColor"), binding::kVolumeColor);
+
+    // The templates program: its uniform block, storage blocks and tables.
+    const GlProgram& t = programs.get("raycast_templates");
+    EXPECT_EQ(t.blockSize(GL_UNIFORM_BLOCK, "TemplateBlock"), int(sizeof(TemplateBlock)));
+    const GLenum prop = GL_BUFFER_BINDING;
+    GLint b = -1;
+    const GLuint index = glGetProgramResourceIndex(t.id(), GL_UNIFORM_BLOCK, "TemplateBlock");
+    glGetProgramResourceiv(t.id(), GL_UNIFORM_BLOCK, index, 1, &prop, 1, nullptr, &b);
+    EXPECT_EQ(b, binding::kTemplateBlock);
+    const struct {
+        const char* name;
+        int binding;
+    } storage[] = {{"TemplateMaterialsBlock", binding::kTemplateMaterialsBlock},
+                   {"TemplatesBlock", binding::kTemplatesBlock},
+                   {"PackedPhotonsBlock", binding::kPackedPhotonsBlock},
+                   {"FloatPhotonsBlock", binding::kFloatPhotonsBlock}};
+    for (const auto& s : storage) {
+        const GLuint i = glGetProgramResourceIndex(t.id(), GL_SHADER_STORAGE_BLOCK, s.name);
+        ASSERT_NE(i, GL_INVALID_INDEX) << s.name;
+        glGetProgramResourceiv(t.id(), GL_SHADER_STORAGE_BLOCK, i, 1, &prop, 1, nullptr, &b);
+        EXPECT_EQ(b, s.binding) << s.name;
+    }
+    // std430 arrays of structs: the element strides equal the C++ entries'.
+    auto stride = [&](const char* member) {
+        const GLuint i = glGetProgramResourceIndex(t.id(), GL_BUFFER_VARIABLE, member);
+        const GLenum strideProp = GL_TOP_LEVEL_ARRAY_STRIDE;
+        GLint value = -1;
+        if (i != GL_INVALID_INDEX) {
+            glGetProgramResourceiv(t.id(), GL_BUFFER_VARIABLE, i, 1, &strideProp, 1, nullptr,
+                                   &value);
+        }
+        return value;
+    };
+    EXPECT_EQ(stride("uMaterials[0].scaleMm"), int(sizeof(GpuMaterialEntry)));
+    EXPECT_EQ(stride("uTemplates[0].photonCount"), int(sizeof(GpuTemplateEntry)));
+    EXPECT_EQ(samplerUnit(t, "uMaterialTable"), binding::kMaterialTable);
+    EXPECT_EQ(samplerUnit(t, "uScatteringGain"), binding::kScatteringGain);
 }
 
 }  // namespace

@@ -79,5 +79,42 @@ TEST_F(GpuUploads, LightingEditUploadsNoVolumeOrTables) {
                             cpu.render(scene.camera, 64, 64, settings), 1e-4, 2e-3);
 }
 
+TEST_F(GpuUploads, TemplatesUploadOnlyWhenAMaterialsTemplatesChange) {
+    Scene scene = makePhantom("hand", {false, 40});
+    GpuRayCaster gpu(scene);
+    RenderSettings settings;
+    settings.method = Method::Templates;
+    const GpuUploadCounts first = gpu.uploads();
+    print("templates: construction", first);
+    EXPECT_EQ(first.templateUploads, 1);
+    // 32 bits a photon (METHOD.md §2): the packed buffer is 4 bytes per photon of the library.
+    std::size_t photons = 0;
+    for (const auto& m : gpu.templateLibrary().current()->perMaterial) {
+        if (!m) continue;
+        for (const auto& t : m->templates) photons += t.photons.size();
+    }
+    EXPECT_EQ(gpu.templatePackedBytes(), 4 * photons);
+
+    // A colour edit changes no template: the photons stay, the material table is rewritten.
+    scene.materials[0].color = glm::vec3(0.2f, 0.8f, 0.3f);
+    gpu.setClassification(scene.transferFunction, scene.materials);
+    EXPECT_EQ(gpu.uploads().templateUploads, first.templateUploads);
+    EXPECT_TRUE(gpu.lastTemplateUpdate().regenerated.empty());
+
+    // An opacity edit regenerates that material's templates: one photon upload, no volume.
+    scene.materials[3].opacity = 0.6f;
+    gpu.setClassification(scene.transferFunction, scene.materials);
+    const GpuUploadCounts after = gpu.uploads();
+    print("templates: two edits", after);
+    EXPECT_EQ(gpu.lastTemplateUpdate().regenerated, std::vector<int>{3});
+    EXPECT_EQ(after.templateUploads, first.templateUploads + 1);
+    EXPECT_EQ(after.volumeUploads, 1);
+
+    const Image actual = gpu.renderImage(scene.camera, 48, 48, settings);
+    const CpuRayCaster cpu(scene);
+    test::expectImagesClose("gpu-hand-templates-after-edit", actual,
+                            cpu.render(scene.camera, 48, 48, settings), 2e-4, 1e-2, 0.01);
+}
+
 }  // namespace
 }  // namespace diaphane

@@ -25,6 +25,7 @@
 #include "core/Light.h"
 #include "core/RenderSettings.h"
 #include "core/Scene.h"
+#include "core/TemplateLibrary.h"
 #include "render/ProgressiveRefinement.h"
 
 namespace diaphane::render {
@@ -37,6 +38,11 @@ struct GpuRayCasterOptions {
     /// Installs a KHR_debug callback (GlDebugLog) for the renderer's lifetime. Turn it off when
     /// the host already runs its own logger (QOpenGLDebugLogger); glGetError still runs.
     bool debugOutput = true;
+    /// Loop iterations per pixel and pass (work.glsl). 0: automatic, which splits frames into
+    /// passes only on llvmpipe and softpipe (they cut a shader's loops after 65535 iterations
+    /// in all) and renders one pass elsewhere. A value > 0 forces passes of that size, with the
+    /// check that no loop was cut (for a desktop GPU whose watchdog kills long draws).
+    int workPerPass = 0;
 };
 
 /// What the renderer has sent to the GPU since construction: a transfer-function or material
@@ -48,7 +54,7 @@ struct GpuUploadCounts {
     int tableUploads = 0;      ///< classification lookup tables written
     std::size_t tableBytes = 0;
     int blockVisibilityBuilds = 0;  ///< visibility passes (one per classification)
-    int templateUploads = 0;        ///< template buffers written
+    int templateUploads = 0;        ///< template photon buffers written
     std::size_t templateBytes = 0;
 };
 
@@ -56,7 +62,14 @@ struct GpuUploadCounts {
 struct GpuFrameStats {
     std::uint64_t samples = 0;
     std::uint64_t skippedBlocks = 0;
+    std::uint64_t photonsRead = 0;  ///< template photons read (method templates)
+    int passes = 0;                 ///< draws the frame took (work.glsl)
+    int workPerPass = 0;            ///< the budget they ran with, 0 = unlimited
 };
+
+/// The methods GpuRayCaster renders: unlit, phong, shadow and templates (path tracing and the
+/// light-volume cache stay on the CPU).
+bool gpuRendersMethod(Method method);
 
 /// Benchmark timings of N frames, each finished with glFinish.
 struct FrameTimings {
@@ -77,7 +90,9 @@ public:
     /// Whether the current context can run the renderer; *why (when given) says what is missing.
     static bool contextSupported(std::string* why = nullptr);
 
-    /// Rebuilds and uploads the lookup tables and block visibility; the volume is not touched.
+    /// Rebuilds and uploads the lookup tables and block visibility, and brings the templates up
+    /// to date (only changed materials regenerate, and only then are photons uploaded); the
+    /// volume is not touched.
     void setClassification(const TransferFunction& tf, const std::vector<Material>& materials);
     void setLighting(const Lighting& lighting);
 
@@ -114,6 +129,11 @@ public:
 
     const GpuUploadCounts& uploads() const;
     const Classification& classification() const;
+    const TemplateLibrary& templateLibrary() const;
+    /// What the last setClassification did to the templates.
+    const TemplateLibrary::UpdateStats& lastTemplateUpdate() const;
+    /// Bytes of the packed photons on the GPU (4 per photon, METHOD.md §2).
+    std::size_t templatePackedBytes() const;
     /// GPU memory the renderer holds (textures and buffers), bytes.
     std::size_t gpuBytes() const;
     /// GL_RENDERER and GL_VERSION of the context.

@@ -8,6 +8,7 @@
 #include "core/Image.h"
 #include "core/RenderSettings.h"
 #include "core/Scene.h"
+#include "render/GpuRayCaster.h"
 
 namespace diaphane::render {
 
@@ -21,8 +22,5 @@ struct OffscreenResult {
 /// not render.
 OffscreenResult renderOffscreen(const Scene& scene, const Camera& camera, int width, int height,
                                 const RenderSettings& settings);
-
-/// Whether the GPU ray caster renders this method (path tracing stays on the CPU).
-bool gpuRendersMethod(Method method);
 
 }  // namespace diaphane::render

@@ -9,7 +9,8 @@
 
 namespace diaphane::render {
 
-inline constexpr int kMaxLights = 8;  // constants.glsl
+inline constexpr int kMaxLights = 8;          // constants.glsl
+inline constexpr int kTemplateRotations = 8;  // constants.glsl kRotations
 
 namespace binding {
 // Uniform blocks.
@@ -17,8 +18,13 @@ inline constexpr int kFrameBlock = 0;
 inline constexpr int kVolumeBlock = 1;
 inline constexpr int kLightingBlock = 2;
 inline constexpr int kClassificationBlock = 3;
+inline constexpr int kTemplateBlock = 4;
 // Storage blocks.
 inline constexpr int kRayStatsBlock = 0;
+inline constexpr int kTemplateMaterialsBlock = 1;
+inline constexpr int kTemplatesBlock = 2;
+inline constexpr int kPackedPhotonsBlock = 3;
+inline constexpr int kFloatPhotonsBlock = 4;
 // Texture units.
 inline constexpr int kVolumeScalar = 0;
 inline constexpr int kVolumeColor = 1;
@@ -26,9 +32,16 @@ inline constexpr int kOpticsTable = 2;
 inline constexpr int kMaterialTable = 3;
 inline constexpr int kBlockVisible = 4;
 inline constexpr int kVisibleCount = 5;
-// Image units (compute passes).
+inline constexpr int kScatteringGain = 6;
+// Image units: the compute passes' grids, the ray state kept between passes.
 inline constexpr int kBlockRangesImage = 0;
 inline constexpr int kBlockVisibleImage = 1;
+inline constexpr int kRayColorImage = 2;
+inline constexpr int kRayCursorImage = 3;
+// Plain uniforms of the ray-casting programs (work.glsl).
+inline constexpr int kPassLocation = 0;
+inline constexpr int kWorkBudgetLocation = 1;
+inline constexpr int kSentinelTripsLocation = 2;
 }  // namespace binding
 
 struct FrameBlock {  // frame.glsl
@@ -48,6 +61,7 @@ struct FrameBlock {  // frame.glsl
 
 struct VolumeBlock {  // volume.glsl
     glm::mat4 voxelFromWorld{1.0f};
+    glm::mat4 worldFromVoxel{1.0f};
     glm::mat4 worldFromVoxelGradient{1.0f};
     glm::ivec4 dims{0};
     glm::ivec4 blockDims{0};
@@ -74,10 +88,37 @@ struct ClassificationBlock {  // classification.glsl
 struct RayStatsBlock {  // stats.glsl (std430)
     std::uint32_t samples = 0;
     std::uint32_t skippedBlocks = 0;
+    std::uint32_t photonsRead = 0;
+    std::uint32_t unfinishedRays = 0;
+    std::uint32_t loopsCut = 0;
+};
+
+struct TemplateBlock {  // template_data.glsl
+    glm::ivec4 switches{0};
+    glm::vec4 params{0.0f};
+    glm::vec4 rotations[kTemplateRotations];
+};
+
+struct GpuMaterialEntry {  // template_data.glsl, struct GpuMaterial (std430)
+    std::int32_t firstTemplate = 0;
+    std::int32_t templateCount = 0;
+    float scaleMm = 0.0f;
+    float opacity = 0.0f;
+    float refractiveIndex = 1.0f;
+    float pad[3] = {0.0f, 0.0f, 0.0f};
+};
+
+struct GpuTemplateEntry {  // template_data.glsl, struct GpuTemplate (std430)
+    std::uint32_t firstPhoton = 0;
+    std::uint32_t photonCount = 0;
+    float positionScale = 1.0f;
+    float energyScale = 1.0f;
 };
 
 static_assert(sizeof(FrameBlock) == 12 * 16);
-static_assert(sizeof(VolumeBlock) == 2 * 64 + 4 * 16);
+static_assert(sizeof(VolumeBlock) == 3 * 64 + 4 * 16);
+static_assert(sizeof(TemplateBlock) == (2 + kTemplateRotations) * 16);
+static_assert(sizeof(GpuMaterialEntry) == 32 && sizeof(GpuTemplateEntry) == 16);
 static_assert(sizeof(LightingBlock) == 2 * 16 + kMaxLights * 3 * 16);
 
 }  // namespace diaphane::render
