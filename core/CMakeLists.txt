@@ -3,6 +3,7 @@
 add_library(diaphane_core STATIC
     src/BlockGrid.cpp
     src/Camera.cpp
+    src/Chandrasekhar.cpp
     src/Classification.cpp
     src/CpuRayCaster.cpp
     src/Histogram.cpp

@@ -12,6 +12,7 @@ target_compile_definitions(diaphane_test_support PUBLIC
     DIAPHANE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(core_tests
+    core/ChandrasekharTest.cpp
     core/ClassificationTest.cpp
     core/ClippingTest.cpp
     core/ImageMetricsTest.cpp

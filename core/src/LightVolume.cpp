@@ -202,11 +202,15 @@ std::uint64_t LightVolume::evaluate(const Classification& classification,
                 const glm::ivec3 c(x, y, z);
                 const std::size_t i = cellIndex(c);
                 if (!which.empty() && !which[i]) continue;
-                // The cell's most opaque voxel decides its material and albedo.
+                // The most opaque voxel of the cell's footprint, widened by the one voxel that
+                // trilinear samples inside the cell also read, decides its material and albedo:
+                // cells just outside a surface then carry their own (brighter) estimate instead of
+                // interpolation stretching the one beneath the surface outward.
                 float bestSigma = 0.0f;
                 glm::ivec3 best(0);
                 Optics bestOptics;
-                const glm::ivec3 lo = c * ds, hi = glm::min(lo + ds, full) - 1;
+                const glm::ivec3 lo = glm::max(c * ds - 1, glm::ivec3(0));
+                const glm::ivec3 hi = glm::min(c * ds + ds, full - 1);
                 for (int k = lo.z; k <= hi.z; ++k)
                     for (int j = lo.y; j <= hi.y; ++j)
                         for (int v = lo.x; v <= hi.x; ++v) {

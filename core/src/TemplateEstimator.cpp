@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/Chandrasekhar.h"
+
 namespace diaphane {
 namespace {
 
@@ -122,7 +124,14 @@ glm::vec3 TemplateEstimator::scatter(glm::vec3 voxel, glm::dvec3 world, int mate
             ++used;
         }
     }
-    return used > 0 ? glm::vec3(sum / double(used)) : albedo;
+    glm::vec3 sc = used > 0 ? glm::vec3(sum / double(used)) : albedo;
+    if (settings_.multipleScattering) {
+        // The photons give where light reaches the sample; a lit half-space of this albedo
+        // scatters H(mu) H(mu0) times the single-scattered light (Chandrasekhar), here averaged
+        // over directions, per channel.
+        for (int c = 0; c < 3; ++c) sc[c] *= multipleScatteringGain(albedo[c]);
+    }
+    return sc;
 }
 
 bool TemplateEstimator::estimateOne(const ScatterTemplate& tmpl, const PackedTemplate& packed,

@@ -109,7 +109,7 @@ TEST(TemplateRendering, PackedPhotonsChangeTheImageLittle) {
     const double e = test::rmse(f, p);
     std::printf("packed vs float templates: RMSE %.6f, max %.5f\n", e, test::maxDifference(f, p));
     EXPECT_GT(e, 0.0);  // the packing is lossy; zero would mean it was not used
-    EXPECT_LT(e, 0.005);
+    EXPECT_LT(e, 0.01);  // images of mean brightness about 0.15
 }
 
 TEST(TemplateRendering, ImageIsBitIdenticalForAnyThreadCount) {

@@ -54,7 +54,9 @@ inline constexpr int kTemplatesPerSample = 2;
 /// The light volume of method templates-cached.
 struct LightVolumeOptions {
     int downsample = 1;  ///< 1, 2 or 4 voxels per cell along each axis
-    bool globalShadow = false;
+    /// Photons weighted by a transmittance-to-light grid instead of the local thin-part test;
+    /// the benchmark measures it closer to the path-traced reference, so it is the default.
+    bool globalShadow = true;
     int templatesPerCell = 2;  ///< templates blended per cell (paid once, not per frame)
     bool operator==(const LightVolumeOptions&) const = default;
 };
@@ -81,6 +83,9 @@ struct RenderSettings {
     bool packedTemplates = false;
     /// Templates: move and reweight photons that lie in another material (METHOD.md §5).
     bool templateBoundaries = true;
+    /// Templates: scale the estimate by the half-space multiple-scattering gain <H>^2 of the
+    /// sample's albedo (off: the estimate is a visibility average, like single scattering).
+    bool multipleScattering = true;
     /// templates-cached: resolution and global shadowing of the light volume.
     LightVolumeOptions lightVolume;
     /// Crop box and clipping plane applied to the primary rays.
