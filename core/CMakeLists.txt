@@ -1,6 +1,7 @@
 # diaphane_core: volume model, classification, CPU renderers. Standard library, GLM and libpng
 # only: no Qt, OpenGL or VTK (tests/core_layering checks it).
 add_library(diaphane_core STATIC
+    src/AtomicFile.cpp
     src/BlockGrid.cpp
     src/Camera.cpp
     src/Chandrasekhar.cpp
@@ -16,6 +17,9 @@ add_library(diaphane_core STATIC
     src/Parallel.cpp
     src/PathTracer.cpp
     src/Phantoms.cpp
+    src/Project.cpp
+    src/ProjectJsonReader.cpp
+    src/ProjectScene.cpp
     src/RenderSettings.cpp
     src/ScalarType.cpp
     src/Scene.cpp
@@ -30,8 +34,10 @@ add_library(diaphane_core STATIC
     src/VolumeSampler.cpp
 )
 target_include_directories(diaphane_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# nlohmann_json (header-only) reads and writes project files; it stays out of core's headers.
+find_package(nlohmann_json REQUIRED)
 target_link_libraries(diaphane_core
     PUBLIC glm::glm Threads::Threads
-    PRIVATE PNG::PNG diaphane_warnings
+    PRIVATE PNG::PNG nlohmann_json::nlohmann_json diaphane_warnings
 )
 target_link_libraries(diaphane_core PUBLIC diaphane_sanitizers)

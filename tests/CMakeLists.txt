@@ -70,6 +70,9 @@ if(TARGET diaphane_render)
     endif()
 endif()
 
+# Projects, movies and screenshots (issue 8).
+add_subdirectory(project)
+
 # core/ stays free of Qt, OpenGL and VTK (its io/ readers aside).
 add_test(NAME core_layering
     COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)

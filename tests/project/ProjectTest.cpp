@@ -1,0 +1,492 @@
+// The project file: every setting round-trips exactly, damaged and newer files are refused with
+// the file and the reason, missing data is its own error, and saves are atomic even when the
+// writing process is killed.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <regex>
+#include <thread>
+
+#include "ProjectTestSupport.h"
+#include "core/AtomicFile.h"
+#include "core/CpuRayCaster.h"
+#include "core/Error.h"
+#include "core/ProjectDataMissing.h"
+#include "core/ProjectScene.h"
+#include "support/TestSupport.h"
+
+namespace diaphane {
+namespace {
+
+namespace fs = std::filesystem;
+using test::readFile;
+using test::writeFile;
+
+// --- round trips ------------------------------------------------------------------------------
+
+TEST(ProjectRoundTrip, EverySettingSurvivesSaveAndLoad) {
+    const std::string dir = test::makeTempDir("project-roundtrip");
+    const Project original = test::everySettingProject(dir);
+    const std::string file = dir + "/every.diaphane";
+    writeProject(original, file);
+    const Project loaded = readProject(file);
+    test::expectSameProject(original, loaded);
+    // And the JSON: what the loaded project writes is what was written, byte for byte.
+    EXPECT_EQ(projectToJson(loaded, file), readFile(file));
+}
+
+TEST(ProjectRoundTrip, DoublesAndFloatsKeepEveryBit) {
+    std::mt19937_64 rng(7);
+    const std::string file = "/nonexistent/bits.diaphane";
+    for (int i = 0; i < 500; ++i) {
+        Project p;
+        // Random finite bit patterns (any exponent) where the format allows any number...
+        auto anyDouble = [&] {
+            for (;;) {
+                const std::uint64_t bits = rng();
+                double d;
+                std::memcpy(&d, &bits, sizeof d);
+                if (std::isfinite(d)) return d;
+            }
+        };
+        p.camera.target = {anyDouble(), anyDouble(), anyDouble()};
+        p.camera.azimuthDeg = anyDouble();
+        // ...and random values in range where it does not.
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        p.camera.distance = std::ldexp(unit(rng), int(rng() % 200) - 100) + 1e-300;
+        p.camera.elevationDeg = 180.0 * unit(rng) - 90.0;
+        Material m;
+        m.lower = anyDouble();
+        m.upper = m.lower + std::ldexp(unit(rng), 10);
+        if (!std::isfinite(m.upper)) m.upper = m.lower;
+        m.opacity = float(unit(rng));
+        m.albedo = std::nextafter(float(unit(rng)), 1.0f);
+        m.color = {float(unit(rng)), float(unit(rng)), float(unit(rng))};
+        p.materials = {m};
+        p.toneMapping.exposure = float(std::ldexp(unit(rng), int(rng() % 60) - 30));
+        const Project q = projectFromJson(projectToJson(p, file), file);
+        ASSERT_EQ(q.camera, p.camera) << projectToJson(p, file);
+        ASSERT_EQ(q.materials, p.materials) << projectToJson(p, file);
+        ASSERT_EQ(q.toneMapping.exposure, p.toneMapping.exposure);
+    }
+}
+
+TEST(ProjectRoundTrip, FloatsAreWrittenWithTheirShortDigits) {
+    // 0.1f is written "0.1", not 0.10000000149011612: the file stays readable by hand.
+    Project p;
+    p.toneMapping.exposure = 0.1f;
+    const std::string text = projectToJson(p, "/tmp/x.diaphane");
+    EXPECT_NE(text.find("\"exposure\": 0.1,"), std::string::npos) << text;
+}
+
+TEST(ProjectRoundTrip, RenderedImagesAreIdentical) {
+    const std::string dir = test::makeTempDir("project-render");
+    for (Method method : {Method::Phong, Method::Shadow, Method::Templates}) {
+        Project p = test::smallPhantomProject(method);
+        p.settings.clipping.planeEnabled = true;
+        p.settings.clipping.planeNormal = {0.3, -1.0, 0.2};
+        p.settings.stepFactor = 0.7;
+        p.lighting.ambient = glm::vec3(0.2f, 0.15f, 0.1f);
+        const std::string file = dir + "/render.diaphane";
+        writeProject(p, file);
+        const Project q = readProject(file);
+        const Scene a = sceneFromProject(p, ProjectVolumeLoader{});
+        const Scene b = sceneFromProject(q, ProjectVolumeLoader{});
+        const Image ia = CpuRayCaster(a).render(a.camera, 40, 32, p.settings);
+        const Image ib = CpuRayCaster(b).render(b.camera, 40, 32, q.settings);
+        EXPECT_EQ(test::maxDifference(ia, ib), 0.0) << methodName(method);
+        // Not a blank image: the comparison shows something.
+        double sum = 0.0;
+        for (const glm::vec4& px : ia.pixels()) sum += px.a;
+        EXPECT_GT(sum, 40.0) << methodName(method);
+    }
+}
+
+TEST(ProjectRoundTrip, TheExampleProjectReadsAndRewritesUnchanged) {
+    const std::string file = test::exampleProjectPath();
+    const Project p = readProject(file);
+    EXPECT_EQ(p.data.kind, ProjectDataSource::Kind::Phantom);
+    EXPECT_EQ(p.data.phantom, "head");
+    EXPECT_EQ(p.settings.method, Method::Templates);
+    EXPECT_EQ(projectToJson(p, file), readFile(file));
+}
+
+TEST(ProjectRoundTrip, SceneFromProjectIsTheInverseOfProjectFromScene) {
+    const Project p = test::smallPhantomProject(Method::Templates);
+    const Scene s = sceneFromProject(p, ProjectVolumeLoader{});
+    ASSERT_TRUE(s.volume);
+    EXPECT_EQ(s.volume->dims().x > 0, true);
+    const Project q = projectFromScene(s, p.settings, p.toneMapping, p.data, p.pathTrace);
+    test::expectSameProject(p, q);
+}
+
+// --- paths ---------------------------------------------------------------------------------
+
+TEST(ProjectPaths, AreRelativeToTheProjectWithAnAbsoluteFallback) {
+    const std::string root = test::makeTempDir("project-paths");
+    const Project p = test::everySettingProject(root + "/study");
+    fs::create_directories(root + "/study/projects");
+    const std::string file = root + "/study/projects/a.diaphane";
+    writeProject(p, file);
+    const std::string text = readFile(file);
+    EXPECT_NE(text.find("\"path\": \"../ct\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"absolutePath\": \"" + root + "/study/ct\""), std::string::npos);
+
+    // Moved with its data: the relative path wins.
+    fs::rename(root + "/study", root + "/moved");
+    const Project moved = readProject(root + "/moved/projects/a.diaphane");
+    EXPECT_EQ(moved.data.path, root + "/moved/ct");
+    EXPECT_EQ(moved.data.labelsPath, root + "/moved/labels.nrrd");
+
+    // Copied alone, with the data back where it was: the absolute path is the fallback.
+    fs::rename(root + "/moved", root + "/study");
+    fs::create_directories(root + "/elsewhere");
+    fs::copy_file(root + "/study/projects/a.diaphane", root + "/elsewhere/a.diaphane");
+    const Project alone = readProject(root + "/elsewhere/a.diaphane");
+    EXPECT_EQ(alone.data.path, root + "/study/ct");
+}
+
+TEST(ProjectPaths, MissingDataIsItsOwnErrorAndCarriesTheProject) {
+    const std::string root = test::makeTempDir("project-missing");
+    const Project p = test::everySettingProject(root + "/data");
+    const std::string file = root + "/a.diaphane";
+    writeProject(p, file);
+    fs::remove_all(root + "/data/ct");
+    try {
+        (void)readProject(file);
+        FAIL() << "no error for missing data";
+    } catch (const ProjectDataMissing& e) {
+        EXPECT_EQ(e.subject(), file);
+        EXPECT_EQ(e.role(), ProjectDataMissing::Role::Data);
+        EXPECT_EQ(e.missingPath(), root + "/data/ct");
+        EXPECT_NE(std::string(e.what()).find("was not found"), std::string::npos);
+        // Everything else is there, so the application can locate the data and go on.
+        Project found = e.project();
+        found.data.path = p.data.path;
+        test::expectSameProject(p, found);
+        // The scene cannot be built either: the same error, before any loader runs.
+        bool loaderRan = false;
+        EXPECT_THROW(sceneFromProject(e.project(),
+                                      [&](const ProjectDataSource&) {
+                                          loaderRan = true;
+                                          return std::shared_ptr<const Volume>();
+                                      }),
+                     ProjectDataMissing);
+        EXPECT_FALSE(loaderRan);
+    }
+    fs::create_directories(root + "/data/ct");
+    fs::remove(root + "/data/labels.nrrd");
+    try {
+        (void)readProject(file);
+        FAIL() << "no error for a missing label map";
+    } catch (const ProjectDataMissing& e) {
+        EXPECT_EQ(e.role(), ProjectDataMissing::Role::Labels);
+    }
+}
+
+// --- rejected files --------------------------------------------------------------------------
+
+// Reading file must throw a plain Error (not missing data) naming the file, whose reason holds
+// `reason`; the file must be unchanged and `current` untouched.
+void expectRejected(const std::string& file, const std::string& reason) {
+    const std::string before = readFile(file);
+    Project current = test::smallPhantomProject(Method::Shadow);
+    const Project copy = current;
+    try {
+        current = readProject(file);
+        ADD_FAILURE() << "accepted: " << before.substr(0, 200);
+    } catch (const ProjectDataMissing& e) {
+        ADD_FAILURE() << "missing data instead of a rejection: " << e.what();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), file);
+        EXPECT_NE(e.reason().find(reason), std::string::npos)
+            << "reason: " << e.reason() << "\nexpected: " << reason;
+        EXPECT_EQ(std::string(e.what()).rfind(file + ": ", 0), 0u);
+    }
+    test::expectSameProject(current, copy);
+    EXPECT_EQ(readFile(file), before);
+}
+
+TEST(ProjectRejects, TruncatedFilesAtEveryLength) {
+    const std::string dir = test::makeTempDir("project-truncated");
+    const std::string text = readFile(test::exampleProjectPath());
+    ASSERT_GT(text.size(), 1000u);
+    const std::string file = dir + "/t.diaphane";
+    // Every cut short of the final "}\n" leaves JSON that does not parse.
+    for (std::size_t n = 0; n + 2 < text.size(); n += 13) {
+        writeFile(file, text.substr(0, n));
+        expectRejected(file, n == 0 ? "empty" : "not valid JSON");
+    }
+}
+
+TEST(ProjectRejects, CorruptFiles) {
+    const std::string dir = test::makeTempDir("project-corrupt");
+    const std::string file = dir + "/c.diaphane";
+    const std::string text = readFile(test::exampleProjectPath());
+    std::string flipped = text;
+    flipped[flipped.find("\"materials\"") + 3] = '\x01';
+    const struct {
+        std::string bytes;
+        const char* reason;
+    } cases[] = {
+        {std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), "not valid JSON"},
+        {"garbage", "not valid JSON"},
+        {flipped, "not valid JSON"},
+        {text + "}", "not valid JSON"},
+        {"[1, 2, 3]", "expected an object"},
+        {"{\"format\": \"something-else\", \"version\": 1}", "not a Diaphane project"},
+        {"{\"version\": 1}", "not a Diaphane project"},
+    };
+    for (const auto& c : cases) {
+        writeFile(file, c.bytes);
+        expectRejected(file, c.reason);
+    }
+}
+
+TEST(ProjectRejects, NewerVersions) {
+    const std::string dir = test::makeTempDir("project-newer");
+    const std::string file = dir + "/n.diaphane";
+    std::string text = readFile(test::exampleProjectPath());
+    const std::string v1 = "\"version\": 1,";
+    ASSERT_NE(text.find(v1), std::string::npos);
+    // A newer file may hold keys this version does not know: the version is what is reported.
+    text.replace(text.find(v1), v1.size(), "\"version\": 2, \"hologram\": {\"depth\": 3},");
+    writeFile(file, text);
+    expectRejected(file,
+                   "written by a newer Diaphane (project format version 2; this version "
+                   "reads up to 1)");
+}
+
+TEST(ProjectRejects, BadValuesNamingTheKey) {
+    const std::string dir = test::makeTempDir("project-bad");
+    const std::string file = dir + "/b.diaphane";
+    const std::string text = readFile(test::exampleProjectPath());
+    const struct {
+        const char* from;
+        const char* to;
+        const char* reason;
+    } cases[] = {
+        {"\"opacity\": 0.35", "\"opacity\": 1.5",
+         "materials[0].opacity: expected a number in [0, 1], got 1.5"},
+        {"\"opacity\": 0.35", "\"opacity\": \"high\"", "materials[0].opacity: expected"},
+        {"\"distance\": 530.0", "\"distance\": -1", "camera.distance: expected a number > 0"},
+        {"\"distance\": 530.0", "\"distance\": 1e999", "number overflow parsing '1e999'"},
+        {"\"elevationDeg\": 12.0", "\"elevationDeg\": 95", "camera.elevationDeg"},
+        {"\"method\": \"templates\"", "\"method\": \"raytrace\"", "unknown method 'raytrace'"},
+        {"\"phantom\": \"head\"", "\"phantom\": \"foot\"", "unknown phantom 'foot'"},
+        {"\"size\": 96", "\"size\": 2", "data.size: expected an integer in [4, 1024]"},
+        {"\"count\": 8", "\"count\": 0", "materials[0].templates.count"},
+        {"\"count\": 8", "\"count\": 2.5", "materials[0].templates.count"},
+        {"\"type\": \"directional\"", "\"type\": \"laser\"", "unknown light type 'laser'"},
+        {"\"direction\": [", "\"direction\": [0, 0, 0], \"x\": [",
+         "lighting.lights[0].direction: expected a non-zero direction"},
+        {"\"downsample\": 1", "\"downsample\": 3", "render.lightVolume.downsample"},
+        {"\"normal\": [0.0, 0.0, 1.0]", "\"normal\": [0, 0, 0]", "clipping.plane.normal"},
+        {"\"min\": [null, null, null],\n      \"max\": [null, null, null]",
+         "\"min\": [10, null, null],\n      \"max\": [0, null, null]",
+         "clipping.crop.max: the box's max is below its min"},
+        {"\"jitter\": true", "\"jitter\": 1", "render.jitter: expected true or false"},
+        {"\"jitter\": true", "\"jittr\": true", "render: unknown key 'jittr'"},
+        {"\"lower\": 170.0", "\"lower\": 300.0", "materials[0].upper"},
+        {"\"exposure\": 1.0", "\"exposure\": -2", "toneMapping.exposure"},
+        {"\"version\": 1", "\"version\": 0", "version: expected a positive integer"},
+        {"\"version\": 1", "\"version\": \"1\"", "version: expected a positive integer"},
+    };
+    for (const auto& c : cases) {
+        std::string bad = text;
+        const auto at = bad.find(c.from);
+        ASSERT_NE(at, std::string::npos) << c.from;
+        bad.replace(at, std::strlen(c.from), c.to);
+        writeFile(file, bad);
+        SCOPED_TRACE(c.to);
+        expectRejected(file, c.reason);
+    }
+}
+
+TEST(ProjectRejects, FoldersAndAbsentFiles) {
+    const std::string dir = test::makeTempDir("project-absent");
+    EXPECT_THROW(readProject(dir), Error);
+    try {
+        (void)readProject(dir + "/none.diaphane");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), dir + "/none.diaphane");
+        EXPECT_NE(e.reason().find("cannot be read"), std::string::npos) << e.reason();
+    }
+}
+
+// --- atomic save ------------------------------------------------------------------------------
+
+// A project of about `megabytes` MB (a long opacity curve), to make writes take a while.
+Project largeProject(int megabytes) {
+    Project p = test::smallPhantomProject(Method::Phong);
+    std::vector<OpacityPoint> points;
+    const int n = megabytes * 1000000 / 60;
+    for (int i = 0; i < n; ++i) points.push_back({i * 0.001 + 1.0 / 3.0, float(i % 1000) / 999});
+    p.transferFunction.setOpacityPoints(std::move(points));
+    return p;
+}
+
+std::vector<std::string> folderEntries(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename());
+    return names;
+}
+
+TEST(ProjectSave, FailuresKeepThePreviousFile) {
+    const std::string dir = test::makeTempDir("project-fail");
+    const std::string file = dir + "/p.diaphane";
+    writeProject(test::smallPhantomProject(Method::Phong), file);
+    const std::string before = readFile(file);
+
+    // A value that could not be read back is refused before anything is written.
+    Project nan = test::smallPhantomProject(Method::Phong);
+    nan.camera.distance = std::nan("");
+    try {
+        writeProject(nan, file);
+        FAIL() << "saved a NaN";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), file);
+        EXPECT_NE(e.reason().find("cannot be saved"), std::string::npos) << e.reason();
+    }
+    EXPECT_EQ(readFile(file), before);
+
+    // No folder to write into.
+    EXPECT_THROW(writeProject(test::smallPhantomProject(Method::Phong), dir + "/no/p.diaphane"),
+                 Error);
+
+    // The rename fails (the target is a folder with something in it): the temporary file goes.
+    fs::create_directories(dir + "/busy.diaphane/x");
+    EXPECT_THROW(writeProject(test::smallPhantomProject(Method::Phong), dir + "/busy.diaphane"),
+                 Error);
+    std::vector<std::string> entries = folderEntries(dir);
+    std::sort(entries.begin(), entries.end());
+    EXPECT_EQ(entries, (std::vector<std::string>{"busy.diaphane", "p.diaphane"}));
+    EXPECT_EQ(readFile(file), before);
+}
+
+TEST(ProjectSave, KeepsThePermissionsOfTheFileItReplaces) {
+    const std::string dir = test::makeTempDir("project-mode");
+    const std::string file = dir + "/p.diaphane";
+    writeProject(test::smallPhantomProject(Method::Phong), file);
+    fs::permissions(file, fs::perms(0640));
+    writeProject(test::smallPhantomProject(Method::Shadow), file);
+    EXPECT_EQ(fs::status(file).permissions() & fs::perms::all, fs::perms(0640));
+}
+
+// Forks a child that runs `work`; SIGKILLs it once ready() holds (polled) and returns whether
+// it was killed rather than finished.
+template <class Work, class Ready>
+bool killChildWhen(Work work, Ready ready) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        work();
+        _exit(0);
+    }
+    bool killed = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (ready()) {
+            kill(pid, SIGKILL);
+            killed = true;
+            break;
+        }
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) return false;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return killed && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+TEST(ProjectSave, KillingTheWriterMidWriteKeepsThePreviousFile) {
+    const std::string dir = test::makeTempDir("project-kill");
+    const std::string file = dir + "/p.diaphane";
+    writeProject(test::smallPhantomProject(Method::Phong), file);
+    const std::string before = readFile(file);
+    // Built before forking: the child must not start threads (a forked child has only one).
+    const Project bigProject = largeProject(1);
+    const std::string big = projectToJson(bigProject, file);
+
+    // The child writes the new project slowly, 64 KB at a time, the way writeProject does
+    // (AtomicFile); it is killed when half of it is on disk.
+    auto temporaryHalfWritten = [&] {
+        for (const std::string& name : folderEntries(dir)) {
+            if (name.rfind(".p.diaphane.", 0) == 0 &&
+                fs::file_size(dir + "/" + name) > big.size() / 2) {
+                return true;
+            }
+        }
+        return false;
+    };
+    ASSERT_TRUE(killChildWhen(
+        [&] {
+            AtomicFile f(file);
+            for (std::size_t at = 0; at < big.size(); at += 65536) {
+                f.write(std::string_view(big).substr(at, 65536));
+                usleep(2000);
+            }
+            f.commit();
+        },
+        temporaryHalfWritten));
+    EXPECT_EQ(readFile(file), before);
+    EXPECT_NO_THROW(readProject(file));
+
+    // writeProject itself, killed at different moments of repeated saves: the file is always
+    // either the old project or the whole new one.
+    // Kill at fractions and multiples of the time one save takes here.
+    const auto t0 = std::chrono::steady_clock::now();
+    writeProject(bigProject, dir + "/timing.diaphane");
+    const auto saveTime = std::chrono::steady_clock::now() - t0;
+    int sawNew = 0;
+    for (double fraction : {0.2, 0.6, 1.0, 1.6, 2.5}) {
+        const auto delay =
+            std::chrono::duration_cast<std::chrono::microseconds>(saveTime * fraction);
+        const auto start = std::chrono::steady_clock::now();
+        killChildWhen(
+            [&] {
+                for (;;) writeProject(bigProject, file);
+            },
+            [&] { return std::chrono::steady_clock::now() - start > delay; });
+        const std::string now = readFile(file);
+        EXPECT_TRUE(now == before || now == big)
+            << "a mixed file after " << delay.count() << " us (" << now.size() << " bytes)";
+        EXPECT_NO_THROW(readProject(file));
+        sawNew += now == big;
+    }
+    // The later kills come after a save completed: the kills landed at different stages.
+    EXPECT_GT(sawNew, 0);
+}
+
+// --- the document -----------------------------------------------------------------------------
+
+// Every key the writer emits is documented in docs/PROJECT_FORMAT.md (as `key`).
+TEST(ProjectFormatDoc, NamesEveryKey) {
+    const std::string doc = readFile(std::string(DIAPHANE_SOURCE_DIR) + "/docs/PROJECT_FORMAT.md");
+    ASSERT_FALSE(doc.empty());
+    const std::string dir = test::makeTempDir("project-doc");
+    std::string json = projectToJson(test::everySettingProject(dir), dir + "/p.diaphane") +
+                       projectToJson(test::smallPhantomProject(Method::Phong), dir + "/q.diaphane");
+    const std::regex key("\"([A-Za-z]+)\": ");
+    std::set<std::string> keys;
+    for (auto it = std::sregex_iterator(json.begin(), json.end(), key);
+         it != std::sregex_iterator(); ++it) {
+        keys.insert((*it)[1]);
+    }
+    EXPECT_GT(keys.size(), 60u);
+    for (const std::string& k : keys) {
+        EXPECT_NE(doc.find("`" + k + "`"), std::string::npos) << "undocumented key " << k;
+    }
+}
+
+}  // namespace
+}  // namespace diaphane
