@@ -41,3 +41,6 @@ target_link_libraries(diaphane_core
     PRIVATE PNG::PNG nlohmann_json::nlohmann_json diaphane_warnings
 )
 target_link_libraries(diaphane_core PUBLIC diaphane_sanitizers)
+
+# Movie export (FFmpeg) and the project's data loading through io/; see export/CMakeLists.txt.
+add_subdirectory(export)

@@ -1,12 +1,19 @@
 # Projects and export (issue 8): project files, movies, screenshots, and the CLI's --project.
 # Included from tests/CMakeLists.txt.
-add_library(diaphane_project_test_support STATIC ProjectTestSupport.cpp)
+add_library(diaphane_project_test_support STATIC
+    Mp4Probe.cpp
+    ProjectTestSupport.cpp
+)
 target_include_directories(diaphane_project_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(diaphane_project_test_support
     PUBLIC diaphane_test_support diaphane_core GTest::gtest
-    PRIVATE diaphane_warnings)
+    PRIVATE PkgConfig::FFMPEG diaphane_warnings)
 
-add_executable(project_tests ProjectTest.cpp)
-target_link_libraries(project_tests PRIVATE diaphane_project_test_support GTest::gtest_main
-                      diaphane_warnings)
+add_executable(project_tests
+    MovieTest.cpp
+    ProjectTest.cpp
+)
+target_link_libraries(project_tests PRIVATE diaphane_project_test_support diaphane_export
+                      GTest::gtest_main diaphane_warnings)
 gtest_discover_tests(project_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS project)
+
