@@ -63,8 +63,10 @@ int runRender(const ArgList& argv) {
                                     "threshold",
                                     "spp",
                                     "seed",
-                                    "max-depth"};
-    std::set<std::string> flags = {"no-jitter", "no-skipping", "packed", "no-boundaries", "gpu"};
+                                    "max-depth",
+                                    "light-volume-resolution"};
+    std::set<std::string> flags = {"no-jitter",     "no-skipping", "packed",
+                                   "no-boundaries", "gpu",         "no-global-shadow"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
     const Args args(argv, valued, flags);
@@ -95,6 +97,19 @@ int runRender(const ArgList& argv) {
         args.getInt("templates-per-sample", settings.templatesPerSample, 1, 64);
     settings.packedTemplates = args.flag("packed");
     settings.templateBoundaries = !args.flag("no-boundaries");
+    if (const auto res = args.get("light-volume-resolution")) {
+        if (*res == "full") {
+            settings.lightVolume.downsample = 1;
+        } else if (*res == "half") {
+            settings.lightVolume.downsample = 2;
+        } else if (*res == "quarter") {
+            settings.lightVolume.downsample = 4;
+        } else {
+            throw UsageError("option --light-volume-resolution expects full, half or quarter, got '" +
+                             *res + "'");
+        }
+    }
+    if (args.flag("no-global-shadow")) settings.lightVolume.globalShadow = false;
 
     Scene scene = loadScene(args);
     for (Material& m : scene.materials) {
