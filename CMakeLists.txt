@@ -15,6 +15,8 @@ option(DIAPHANE_BUILD_TESTS "Build the test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DiaphaneFlags)
+# Install locations (bin, share, share/man) for the package (packaging/).
+include(GNUInstallDirs)
 
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
@@ -26,6 +28,8 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)
+# The Debian package: desktop files, icons, man pages and CPack (after the targets it installs).
+add_subdirectory(packaging)
 
 if(DIAPHANE_BUILD_TESTS)
     enable_testing()

@@ -11,3 +11,9 @@ add_executable(diaphane-cli
 target_link_libraries(diaphane-cli PRIVATE diaphane_core diaphane_render
                       nlohmann_json::nlohmann_json diaphane_warnings)
 target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERSION}")
+
+# Installed by the Debian package (packaging/); the GUI once app/gui defines it.
+install(TARGETS diaphane-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET diaphane)
+    install(TARGETS diaphane RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
