@@ -24,7 +24,7 @@ PACKAGES=(
     # movies
     libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
     # packaging
-    dpkg-dev lintian file
+    dpkg-dev lintian file librsvg2-bin desktop-file-utils appstream shared-mime-info man-db
 )
 
 missing=()
