@@ -77,3 +77,6 @@ add_subdirectory(project)
 add_test(NAME core_layering
     COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(core_layering PROPERTIES LABELS core)
+
+# The Debian package, built with cpack from this build tree and run from a dpkg -x root.
+add_subdirectory(packaging)
