@@ -8,7 +8,7 @@ add_executable(diaphane-cli
     cli/TemplatesCommand.cpp
     cli/main.cpp
 )
-target_link_libraries(diaphane-cli PRIVATE diaphane_core diaphane_render
+target_link_libraries(diaphane-cli PRIVATE diaphane_core diaphane_io diaphane_render
                       nlohmann_json::nlohmann_json diaphane_warnings)
 target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERSION}")
 

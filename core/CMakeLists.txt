@@ -17,6 +17,7 @@ add_library(diaphane_core STATIC
     src/Parallel.cpp
     src/PathTracer.cpp
     src/Phantoms.cpp
+    src/Presets.cpp
     src/Project.cpp
     src/ProjectJsonReader.cpp
     src/ProjectScene.cpp
@@ -44,3 +45,6 @@ target_link_libraries(diaphane_core PUBLIC diaphane_sanitizers)
 
 # Movie export (FFmpeg) and the project's data loading through io/; see export/CMakeLists.txt.
 add_subdirectory(export)
+
+# File readers (DCMTK, OpenJPEG) behind one interface; see io/CMakeLists.txt.
+add_subdirectory(io)

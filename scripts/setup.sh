@@ -17,7 +17,7 @@ PACKAGES=(
     libgtest-dev libgmock-dev googletest xvfb xauth python3 python3-pydicom python3-skimage
     python3-numpy glslang-tools
     # import
-    libdcmtk-dev libopenjp2-7-dev libvtk9-dev
+    libdcmtk-dev libopenjp2-7-dev libvtk9-dev libjpeg-dev libtiff-dev
     # render / ui
     qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libegl-dev libepoxy-dev
     libgl1-mesa-dri libegl-mesa0 mesa-utils

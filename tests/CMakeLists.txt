@@ -80,3 +80,42 @@ set_tests_properties(core_layering PROPERTIES LABELS core)
 
 # The Debian package, built with cpack from this build tree and run from a dpkg -x root.
 add_subdirectory(packaging)
+
+# File readers (core/io): the corpora under ../shared/data and Debian's pydicom test files,
+# plus synthetic files written to a temporary folder.
+if(TARGET diaphane_io)
+    find_package(nlohmann_json REQUIRED)
+    find_package(TIFF REQUIRED)
+    find_package(JPEG REQUIRED)
+    find_package(ZLIB REQUIRED)
+    find_package(DCMTK REQUIRED CONFIG)
+    add_executable(io_tests
+        io/BudgetTest.cpp
+        io/DicomSyntheticTest.cpp
+        io/DicomTest.cpp
+        io/DicomWriter.cpp
+        io/IoTestUtil.cpp
+        io/LabelTableTest.cpp
+        io/ResearchFormatTest.cpp
+        io/SliceStackTest.cpp
+    )
+    target_link_libraries(io_tests PRIVATE diaphane_io_internal diaphane_test_support
+                          GTest::gtest_main DCMTK::dcmdata TIFF::TIFF JPEG::JPEG ZLIB::ZLIB
+                          diaphane_warnings)
+    gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io)
+    if(TARGET diaphane-cli)
+        add_executable(io_cli_tests io/CliIoTest.cpp io/IoTestUtil.cpp)
+        target_link_libraries(io_cli_tests PRIVATE diaphane_io_internal diaphane_test_support
+                              GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB
+                              diaphane_warnings)
+        target_compile_definitions(io_cli_tests PRIVATE DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>")
+        add_dependencies(io_cli_tests diaphane-cli)
+        gtest_discover_tests(io_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "io;cli")
+    endif()
+endif()
+
+# libFuzzer targets for the readers (clang only; see fuzz/CMakeLists.txt).
+option(DIAPHANE_FUZZ "Build the libFuzzer targets of the file readers (needs clang)" OFF)
+if(DIAPHANE_FUZZ)
+    add_subdirectory(fuzz)
+endif()

@@ -69,7 +69,7 @@ int runRender(const ArgList& argv) {
                                    "no-boundaries", "gpu",         "no-global-shadow"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
-    const Args args(argv, valued, flags);
+    const Args args(argv, valued, flags, 1);
 
     const auto out = args.get("out");
     if (!out) throw UsageError("render needs --out FILE.png");

@@ -1,15 +1,30 @@
 #pragma once
-// Where a CLI command gets its scene from: --phantom NAME [--color] [--resolution N].
+// Where a CLI command gets its scene from: a phantom (--phantom NAME [--color]
+// [--resolution N]) or data on disk (PATH: a DICOM folder or file, a slice-stack folder, NRRD,
+// MetaImage, NIfTI), with --series UID, --spacing X,Y,Z, --labels FILE, --preset NAME.
+
+#include <set>
+#include <string>
 
 #include "Args.h"
 #include "core/Scene.h"
+#include "io/LoadRequest.h"
 
 namespace diaphane::cli {
 
-/// The options SceneSource reads, to declare in a command's Args.
-inline const std::set<std::string> kSceneValued = {"phantom", "resolution"};
-inline const std::set<std::string> kSceneFlags = {"color"};
+/// The options SceneSource reads, to declare in a command's Args (which also takes one
+/// positional PATH).
+inline const std::set<std::string> kSceneValued = {
+    "phantom",     "resolution", "series",      "spacing",       "labels",
+    "label-table", "preset",     "orientation", "memory-budget", "segmentation"};
+inline const std::set<std::string> kSceneFlags = {"color", "mask-background", "resample-spacing",
+                                                  "no-tilt-correction"};
 
+/// The load request for the PATH and data options; throws UsageError when there is no PATH.
+io::LoadRequest loadRequest(const Args& args);
+
+/// The scene to render: the phantom, or the volume at PATH with materials from its preset
+/// (or, with --labels, the label map with one material per label). Load warnings go to stderr.
 Scene loadScene(const Args& args);
 
 }  // namespace diaphane::cli

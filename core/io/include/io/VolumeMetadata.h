@@ -1,0 +1,43 @@
+#pragma once
+// What a loaded volume came from, for the UI: patient/study/series text, display defaults and
+// everything the loader had to say about the data.
+
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/VolumeFormat.h"
+#include "io/VoxelBox.h"
+
+namespace diaphane::io {
+
+struct VolumeMetadata {
+    VolumeFormat format = VolumeFormat::Auto;
+    std::string modality;  ///< DICOM modality ("CT", "MR"); "" when the format does not say
+    std::string patientName;
+    std::string patientId;
+    std::string studyDescription;
+    std::string seriesDescription;
+    std::string seriesUid;
+    std::string transferSyntax;  ///< DICOM: name of the (first) transfer syntax
+    /// Units of the scalar ("HU" for rescaled CT); empty when unknown.
+    std::string units;
+    /// Default display window in scalar units, from the data (DICOM WindowCenter/Width).
+    std::optional<double> windowCenter;
+    std::optional<double> windowWidth;
+
+    std::size_t fileCount = 0;
+    /// The source grid before any crop or downsampling, and how the volume relates to it:
+    /// volume voxel v covers source voxels roi.begin + v * downsample ... + downsample - 1.
+    glm::ivec3 sourceDims{0};
+    glm::dmat4 sourceWorldFromVoxel{1.0};
+    VoxelBox roi;
+    glm::ivec3 downsample{1};
+
+    /// Sentences about anything unusual (non-uniform spacing resampled, gantry tilt corrected,
+    /// downsampled to fit the budget, no geometry in the file).
+    std::vector<std::string> warnings;
+};
+
+}  // namespace diaphane::io

@@ -1,0 +1,48 @@
+#pragma once
+// Reading DICOM files through DCMTK: headers into DicomFrame records, pixel data of selected
+// frames into host-order sample buffers (decompressing RLE, JPEG, JPEG-LS through DCMTK's
+// codecs and JPEG 2000 through OpenJPEG). DCMTK types stay inside DicomFile.cpp.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "DicomFrame.h"
+
+namespace diaphane::io {
+
+/// Whether the first bytes of a file look like DICOM: "DICM" at offset 128, or a dataset that
+/// starts with a group 0002 or 0008 tag (files without a preamble).
+bool looksLikeDicom(const std::string& prefix);
+
+struct DicomHeader {
+    std::vector<DicomFrame> frames;  ///< empty when the file holds no image
+    std::string notImage;            ///< why it is not an image (e.g. "an RTPLAN object")
+};
+
+/// Throws diaphane::Error naming the file when it is not a readable DICOM file.
+DicomHeader readDicomHeader(const std::string& path);
+
+/// One decoded frame: samples in host byte order, 1, 2 or 4 bytes each (1-bit data unpacked
+/// to one byte per pixel), interleaved unless planarConfiguration is 1.
+struct DecodedFrame {
+    std::vector<std::uint8_t> bytes;
+    int bytesPerSample = 1;
+    std::string photometric;  ///< after decompression (a JPEG decoder turns YBR into RGB)
+    int planarConfiguration = 0;
+    int bitsStored = 0;             ///< may exceed the header's for JPEG 2000 streams that do
+    bool chromaSubsampled = false;  ///< uncompressed YBR_FULL_422: Y Y Cb Cr per pixel pair
+};
+
+/// Refuses a file whose frames are larger than maxFrameBytes, or whose uncompressed pixel data
+/// is shorter than its header declares, from the header alone (before anything is allocated).
+void checkPixelData(const DicomFrame& header, std::size_t maxFrameBytes);
+
+/// Decodes the given frames (indices within the file) in increasing order and hands each to
+/// sink. A frame larger than maxFrameBytes is refused before decoding. Throws diaphane::Error
+/// naming the file and the frame.
+void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
+                       const std::function<void(int frame, DecodedFrame& decoded)>& sink);
+
+}  // namespace diaphane::io

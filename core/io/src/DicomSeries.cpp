@@ -1,0 +1,346 @@
+#include "DicomSeries.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "FileUtil.h"
+#include "core/Error.h"
+
+namespace diaphane::io {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fmt(double v, int precision = 4) {
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+
+std::string vecText(glm::dvec3 v) {
+    return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")";
+}
+
+bool sameOrientation(const DicomFrame& a, const DicomFrame& b) {
+    if (a.rowDirection.has_value() != b.rowDirection.has_value()) return false;
+    if (!a.rowDirection) return true;
+    // Within about 0.8 degrees: scanners write orientations to 5-6 digits.
+    return glm::dot(*a.rowDirection, *b.rowDirection) > 0.9999 &&
+           glm::dot(*a.columnDirection, *b.columnDirection) > 0.9999;
+}
+
+std::string relativeFolder(const std::string& file, const std::string& root) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path rel = fs::relative(fs::path(file).parent_path(), fs::path(root), ec);
+    if (ec || rel.empty()) return ".";
+    return rel.string();
+}
+
+std::string orientationName(const DicomFrame& f) {
+    if (!f.rowDirection) return "no orientation";
+    const glm::dvec3 n = glm::cross(*f.rowDirection, *f.columnDirection);
+    const glm::dvec3 a = glm::abs(n);
+    if (a.z >= a.x && a.z >= a.y) return "axial";
+    if (a.y >= a.x) return "coronal";
+    return "sagittal";
+}
+
+}  // namespace
+
+std::vector<SeriesGroup> groupSeries(std::vector<DicomFrame> frames, const std::string& root) {
+    // Key: UID (or folder) -> sub-groups of matching orientation and size.
+    std::map<std::string, std::vector<SeriesGroup>> byUid;
+    std::vector<std::string> uidOrder;
+    for (DicomFrame& f : frames) {
+        const std::string key =
+            f.seriesUid.empty() ? "dir:" + relativeFolder(f.path, root) : f.seriesUid;
+        auto& groups = byUid[key];
+        if (groups.empty()) uidOrder.push_back(key);
+        SeriesGroup* match = nullptr;
+        for (SeriesGroup& g : groups) {
+            const DicomFrame& r = g.frames.front();
+            if (r.rows == f.rows && r.columns == f.columns &&
+                r.samplesPerPixel == f.samplesPerPixel && sameOrientation(r, f)) {
+                match = &g;
+                break;
+            }
+        }
+        if (!match) {
+            groups.push_back({key, {}, {}});
+            match = &groups.back();
+        }
+        match->frames.push_back(std::move(f));
+    }
+    std::vector<SeriesGroup> out;
+    for (const std::string& key : uidOrder) {
+        auto& groups = byUid[key];
+        std::stable_sort(groups.begin(), groups.end(),
+                         [](const SeriesGroup& a, const SeriesGroup& b) {
+                             return a.frames.size() > b.frames.size();
+                         });
+        if (groups.size() > 1) {
+            std::string parts;
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                const DicomFrame& r = groups[g].frames.front();
+                parts += (g ? ", " : "") + key + "#" + std::to_string(g + 1) + ": " +
+                         std::to_string(groups[g].frames.size()) + " " + orientationName(r) + " " +
+                         std::to_string(r.columns) + "x" + std::to_string(r.rows);
+            }
+            const std::string note = "series " + key + " holds " + std::to_string(groups.size()) +
+                                     " orientations or image sizes, listed separately (" + parts +
+                                     ")";
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                groups[g].id = key + "#" + std::to_string(g + 1);
+                groups[g].notes.push_back(note);
+            }
+        }
+        for (auto& g : groups) out.push_back(std::move(g));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const SeriesGroup& a, const SeriesGroup& b) {
+        const int na = a.frames.front().seriesNumber, nb = b.frames.front().seriesNumber;
+        if (na != nb) return na < nb;
+        return a.id < b.id;
+    });
+    return out;
+}
+
+SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& policy,
+                              const std::string& subject) {
+    const std::vector<DicomFrame>& frames = group.frames;
+    if (frames.empty()) throw Error(subject, "series has no images");
+    SliceGeometry g;
+    const DicomFrame& f0 = frames.front();
+    for (const DicomFrame& f : frames) {
+        if (f.rows != f0.rows || f.columns != f0.columns) {
+            throw Error(subject, "slices differ in size (" + std::to_string(f0.columns) + "x" +
+                                     std::to_string(f0.rows) + " in " + fileNameOf(f0.path) + ", " +
+                                     std::to_string(f.columns) + "x" + std::to_string(f.rows) +
+                                     " in " + fileNameOf(f.path) + ")");
+        }
+        if (f.bitsAllocated != f0.bitsAllocated || f.samplesPerPixel != f0.samplesPerPixel ||
+            f.pixelRepresentation != f0.pixelRepresentation) {
+            throw Error(subject, "slices differ in pixel format (" + fileNameOf(f0.path) + " and " +
+                                     fileNameOf(f.path) + ")");
+        }
+    }
+    glm::dvec2 ps(1.0);
+    if (f0.pixelSpacing) {
+        ps = *f0.pixelSpacing;
+        for (const DicomFrame& f : frames) {
+            if (!f.pixelSpacing || glm::any(glm::greaterThan(glm::abs(*f.pixelSpacing - ps),
+                                                             glm::dvec2(1e-4 * ps.x)))) {
+                throw Error(subject, "pixel spacing differs between slices (" +
+                                         fileNameOf(f0.path) + " and " + fileNameOf(f.path) + ")");
+            }
+        }
+    } else {
+        g.warnings.push_back("no pixel spacing in the files: 1 mm assumed");
+    }
+
+    const std::size_t withGeometry =
+        std::count_if(frames.begin(), frames.end(),
+                      [](const DicomFrame& f) { return f.position && f.rowDirection; });
+    if (withGeometry < frames.size()) {
+        const bool oneFile = std::all_of(frames.begin(), frames.end(),
+                                         [&](const DicomFrame& f) { return f.path == f0.path; });
+        if (withGeometry > 0 || !oneFile) {
+            throw Error(subject, std::to_string(frames.size() - withGeometry) + " of " +
+                                     std::to_string(frames.size()) +
+                                     " slices have no ImagePositionPatient/"
+                                     "ImageOrientationPatient, so they cannot be ordered");
+        }
+        // One file without patient geometry (secondary capture, ultrasound): frames in file
+        // order, placed at the origin.
+        double dz = f0.spacingBetweenSlices > 0 ? f0.spacingBetweenSlices : f0.sliceThickness;
+        if (!(dz > 0)) dz = 1.0;
+        g.grid.dims = {f0.columns, f0.rows, int(frames.size())};
+        g.grid.spacing = {ps.x, ps.y, dz};
+        g.grid.origin = glm::dvec3(0.0);
+        g.grid.direction = glm::dmat3(1.0);
+        for (int i = 0; i < int(frames.size()); ++i) g.order.push_back(i);
+        std::stable_sort(g.order.begin(), g.order.end(),
+                         [&](int a, int b) { return frames[a].frame < frames[b].frame; });
+        g.warnings.push_back(
+            "no patient position or orientation in the file: placed at the "
+            "origin with identity orientation" +
+            std::string(frames.size() > 1 ? ", frames " + fmt(dz) + " mm apart" : ""));
+        return g;
+    }
+
+    // Orientation from the first frame, orthonormalised.
+    const glm::dvec3 row = glm::normalize(*f0.rowDirection);
+    glm::dvec3 col = *f0.columnDirection - glm::dot(*f0.columnDirection, row) * row;
+    if (glm::length(col) < 1e-3) throw Error(subject, "ImageOrientationPatient is degenerate");
+    col = glm::normalize(col);
+    const glm::dvec3 normal = glm::cross(row, col);
+
+    const int n = int(frames.size());
+    std::vector<double> s(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+        s[std::size_t(i)] = glm::dot(*frames[std::size_t(i)].position, normal);
+    g.order.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i) g.order[std::size_t(i)] = i;
+    std::stable_sort(g.order.begin(), g.order.end(), [&](int a, int b) {
+        if (s[std::size_t(a)] != s[std::size_t(b)]) return s[std::size_t(a)] < s[std::size_t(b)];
+        return frames[std::size_t(a)].instanceNumber < frames[std::size_t(b)].instanceNumber;
+    });
+    auto sAt = [&](int k) { return s[std::size_t(g.order[std::size_t(k)])]; };
+    auto frameAt = [&](int k) -> const DicomFrame& {
+        return frames[std::size_t(g.order[std::size_t(k)])];
+    };
+    auto where = [&](int k) {
+        return fileNameOf(frameAt(k).path) +
+               (frameAt(k).fileFrames > 1 ? " frame " + std::to_string(frameAt(k).frame + 1) : "");
+    };
+
+    // Duplicates.
+    const double dupTol = std::max(1e-3, 1e-3 * std::min(ps.x, ps.y));
+    if (n > 1 && sAt(n - 1) - sAt(0) < dupTol) {
+        throw Error(subject, "all " + std::to_string(n) + " slices are at the same position " +
+                                 vecText(*frameAt(0).position) + ": not a volume");
+    }
+    for (int k = 1; k < n; ++k) {
+        if (sAt(k) - sAt(k - 1) < dupTol) {
+            std::string why;
+            if (frameAt(k).temporalPosition != frameAt(k - 1).temporalPosition) {
+                why = " (different temporal positions: a time series, which is not supported)";
+            }
+            throw Error(subject, "two slices at the same position " +
+                                     vecText(*frameAt(k).position) + ": " + where(k - 1) + " and " +
+                                     where(k) + why);
+        }
+    }
+
+    // Spacing along the normal.
+    double dz = 0.0;
+    bool uniform = true;
+    std::string irregular;
+    if (n == 1) {
+        dz = f0.spacingBetweenSlices > 0 ? f0.spacingBetweenSlices : f0.sliceThickness;
+        if (!(dz > 0)) dz = std::min(ps.x, ps.y);
+    } else {
+        std::vector<double> d;
+        for (int k = 1; k < n; ++k) d.push_back(sAt(k) - sAt(k - 1));
+        std::vector<double> sorted = d;
+        std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+        dz = sorted[sorted.size() / 2];
+        if (n == 2) {
+            g.warnings.push_back("only 2 slices: the slice spacing rests on a single difference");
+        }
+        const double tol = std::max(0.01, 0.01 * dz);
+        int missing = 0;
+        double lo = dz, hi = dz;
+        std::string firstGap;
+        bool multiples = true;
+        for (int k = 1; k < n; ++k) {
+            const double dk = d[std::size_t(k - 1)];
+            lo = std::min(lo, dk);
+            hi = std::max(hi, dk);
+            if (std::abs(dk - dz) <= tol) continue;
+            uniform = false;
+            const double ratio = dk / dz;
+            const double r = std::round(ratio);
+            if (r >= 2 && std::abs(dk - r * dz) <= tol * r) {
+                missing += int(r) - 1;
+                if (firstGap.empty()) {
+                    firstGap = "a gap of " + fmt(dk) + " mm between " + where(k - 1) + " and " +
+                               where(k) + " (positions " + fmt(sAt(k - 1)) + " and " + fmt(sAt(k)) +
+                               " mm along the normal)";
+                }
+            } else {
+                multiples = false;
+            }
+        }
+        if (!uniform) {
+            if (multiples) {
+                irregular = "non-uniform slice spacing, " + std::to_string(missing) +
+                            " missing slice" + (missing > 1 ? "s" : "") + ": slices are " +
+                            fmt(dz) + " mm apart but there is " + firstGap;
+            } else {
+                irregular = "non-uniform slice spacing: slices are " + fmt(lo) + " to " + fmt(hi) +
+                            " mm apart";
+            }
+            if (!policy.resampleIrregularSpacing) {
+                throw Error(subject,
+                            irregular + " (allow resampling to interpolate a uniform grid)");
+            }
+        }
+    }
+    // The slice thickness is not the spacing; say so when they differ.
+    if (n > 1 && f0.sliceThickness > 0 && std::abs(f0.sliceThickness - dz) > 0.01 * dz + 1e-3) {
+        g.warnings.push_back("slice thickness " + fmt(f0.sliceThickness) + " mm differs from the " +
+                             fmt(dz) + " mm spacing of the positions; the positions are used");
+    }
+
+    // In-plane offsets of each slice relative to the first (voxels): gantry tilt or shifts.
+    const glm::dvec3 p0 = *frameAt(0).position;
+    g.shift.resize(std::size_t(n));
+    double maxShift = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const glm::dvec3 d = *frameAt(k).position - p0;
+        const glm::dvec2 uv(glm::dot(d, row) / ps.x, glm::dot(d, col) / ps.y);
+        g.shift[std::size_t(k)] = uv;
+        maxShift = std::max(maxShift, glm::length(uv));
+    }
+    const bool sheared = maxShift > 0.01 * std::max(1, n - 1) && maxShift > 0.05;
+    glm::dvec2 lo(0.0), hi(0.0);
+    if (sheared) {
+        const glm::dvec3 d = *frameAt(n - 1).position - p0;
+        const double along = glm::dot(d, normal);
+        const double across = glm::length(d - along * normal);
+        const double tilt = std::atan2(across, along) * 180.0 / kPi;
+        const std::string what =
+            "gantry tilt of " + fmt(tilt, 3) + " degrees (each slice is shifted " +
+            fmt(across / std::max(1, n - 1), 3) + " mm in-plane relative to the previous one)";
+        if (!policy.correctGantryTilt) {
+            throw Error(subject, what + "; tilt correction is off, so the series is refused");
+        }
+        for (const glm::dvec2& sh : g.shift) {
+            lo = glm::min(lo, sh);
+            hi = glm::max(hi, sh);
+        }
+        g.warnings.push_back(what + ": resampled onto an orthogonal grid");
+    } else {
+        std::fill(g.shift.begin(), g.shift.end(), glm::dvec2(0.0));
+    }
+
+    // Output grid. Shifts extend it so every slice fits; output (i, j) of slice k samples input
+    // (i + lo - shift_k).
+    const glm::ivec2 extra(int(std::ceil(hi.x - lo.x - 1e-6)), int(std::ceil(hi.y - lo.y - 1e-6)));
+    int nz = n;
+    if (!uniform) nz = int(std::lround((sAt(n - 1) - sAt(0)) / dz)) + 1;
+    g.grid.dims = {f0.columns + extra.x, f0.rows + extra.y, nz};
+    g.grid.spacing = {ps.x, ps.y, dz};
+    g.grid.direction = glm::dmat3(row, col, normal);
+    g.grid.origin = p0 + lo.x * ps.x * row + lo.y * ps.y * col;
+    g.resample = !uniform || sheared;
+    for (glm::dvec2& sh : g.shift) sh = sh - lo;
+    if (g.resample) {
+        g.recipes.resize(std::size_t(nz));
+        int a = 0;
+        for (int k = 0; k < nz; ++k) {
+            const double target = uniform ? sAt(k) : sAt(0) + k * dz;
+            while (a + 1 < n - 1 && sAt(a + 1) <= target) ++a;
+            SliceRecipe r;
+            r.a = a;
+            r.b = std::min(a + 1, n - 1);
+            const double span = sAt(r.b) - sAt(r.a);
+            r.wb = span > 0 ? std::clamp((target - sAt(r.a)) / span, 0.0, 1.0) : 0.0;
+            if (uniform) r = {k, k, 0.0};
+            g.recipes[std::size_t(k)] = r;
+        }
+        if (!uniform) {
+            g.warnings.push_back(irregular + ": resampled by linear interpolation to " +
+                                 std::to_string(nz) + " slices " + fmt(dz) + " mm apart");
+        }
+    }
+    for (const auto& note : group.notes) g.warnings.push_back(note);
+    return g;
+}
+
+}  // namespace diaphane::io

@@ -1,0 +1,159 @@
+// diaphane-cli on data from disk: info (text and JSON) and render with PATH, --series,
+// --spacing and --labels; failures give one line naming the file and the reason.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "IoTestUtil.h"
+#include "core/Image.h"
+#include "support/TestSupport.h"
+
+namespace diaphane::test {
+namespace {
+
+struct Result {
+    int exitCode;
+    std::string output;
+};
+
+// stdout only when quiet (for JSON), else stdout and stderr.
+Result run(const std::string& args, bool stdoutOnly = false) {
+    const std::string cmd =
+        std::string(DIAPHANE_CLI) + " " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
+    FILE* p = popen(cmd.c_str(), "r");
+    Result r{-1, {}};
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
+    const int status = pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CliIo, InfoJsonOfOneVolumeHasGeometry) {
+    REQUIRE_DATA(dir, "lidc_idri_0314_ct_subset");
+    const Result r = run("info " + quote(dir) + " --json", true);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["dims"], nlohmann::json({512, 512, 48}));
+    EXPECT_NEAR(j["spacing"][0].get<double>(), 0.78125, 1e-9);
+    EXPECT_NEAR(j["spacing"][2].get<double>(), 1.0, 1e-4);
+    EXPECT_EQ(j["type"], "int16");
+    EXPECT_EQ(j["range"][0].get<double>(), -1000.0);
+    EXPECT_NEAR(j["origin"][2].get<double>(), -567.800049, 1e-5);
+    EXPECT_EQ(j["direction"], nlohmann::json({{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}));
+    EXPECT_EQ(j["modality"], "CT");
+    const Result text = run("info " + quote(dir));
+    EXPECT_EQ(text.exitCode, 0);
+    EXPECT_NE(text.output.find("dimensions  512 x 512 x 48"), std::string::npos) << text.output;
+}
+
+TEST(CliIo, InfoJsonOfSeveralSeriesListsThem) {
+    REQUIRE_DATA(dir, "dicom2nifti_tests/failing/sliceorientation/001");
+    const Result r = run("info " + quote(dir) + " --json", true);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    ASSERT_EQ(j["series"].size(), 2u);
+    for (const auto& s : j["series"]) {
+        for (const char* key :
+             {"uid", "description", "dims", "spacing", "type", "range", "origin", "direction"}) {
+            EXPECT_TRUE(s.contains(key)) << key << " in " << s.dump();
+        }
+        EXPECT_EQ(s["dims"], nlohmann::json({288, 288, 2}));
+    }
+    EXPECT_NE(j["series"][0]["uid"], j["series"][1]["uid"]);
+    // --series picks one.
+    const std::string uid = j["series"][1]["uid"];
+    const Result one = run("info " + quote(dir) + " --series " + quote(uid) + " --json", true);
+    ASSERT_EQ(one.exitCode, 0);
+    EXPECT_EQ(nlohmann::json::parse(one.output)["dims"], nlohmann::json({288, 288, 2}));
+}
+
+TEST(CliIo, FailuresAreOneLineNamingTheFile) {
+    REQUIRE_DATA(dir, "dicom2nifti_tests/failing/notavolume/001");
+    struct Case {
+        std::string args, path, message;
+        int code;
+    } cases[] = {
+        {"info " + quote(dir), dir, "same position", 1},
+        {"info /nonexistent/scan", "/nonexistent/scan", "does not exist", 1},
+        {"render " + quote(dir) + " --out /tmp/x.png", dir, "not a volume", 1},
+        {"info " + quote(dir) + " --series nope", dir, "no series nope", 1},
+        {"render --out /tmp/x.png", "", "no data given", 2},
+        {"info " + quote(dir) + " --spacing 1,2", "", "expects X,Y,Z", 2},
+    };
+    for (const Case& c : cases) {
+        const Result r = run(c.args);
+        EXPECT_EQ(r.exitCode, c.code) << c.args << " -> " << r.output;
+        EXPECT_EQ(lines(r.output), 1) << r.output;
+        EXPECT_NE(r.output.find(c.path + (c.path.empty() ? "" : ": ")), std::string::npos)
+            << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;
+    }
+}
+
+TEST(CliIo, RendersADicomSeriesAndASliceStack) {
+    REQUIRE_DATA(dir, "lidc_idri_0314_ct_subset");
+    const std::string tmp = makeTempDir("cli-io");
+    const Result r = run("render " + quote(dir) +
+                         " --size 48x32 --threads 2 --elevation 30 --out " + tmp + "/ct.png");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const Rgba8Image img = readPng(tmp + "/ct.png");
+    EXPECT_EQ(img.width, 48);
+    EXPECT_EQ(img.height, 32);
+    int lit = 0;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4)
+        lit += img.rgba[i] + img.rgba[i + 1] + img.rgba[i + 2] > 60;
+    EXPECT_GT(lit, 20);  // bone is visible
+
+    // A slice stack needs its spacing.
+    const std::string stack = tmp + "/stack";
+    std::filesystem::create_directories(stack);
+    std::vector<std::uint8_t> rgb(16 * 16 * 3, 0);
+    for (std::size_t p = 0; p < 16 * 16; ++p)
+        rgb[3 * p] = 200, rgb[3 * p + 1] = 150, rgb[3 * p + 2] = 100;
+    for (int k = 1; k <= 4; ++k)
+        writeRgbPng(stack + "/s" + std::to_string(k) + ".png", 16, 16, rgb);
+    const Result noSpacing = run("render " + stack + " --size 16x16 --out " + tmp + "/s.png");
+    EXPECT_EQ(noSpacing.exitCode, 1);
+    EXPECT_NE(noSpacing.output.find("needs its voxel spacing"), std::string::npos)
+        << noSpacing.output;
+    const Result ok = run("render " + stack + " --spacing 1,1,4 --size 16x16 --threads 1 --out " +
+                          tmp + "/s.png");
+    EXPECT_EQ(ok.exitCode, 0) << ok.output;
+    EXPECT_EQ(readPng(tmp + "/s.png").width, 16);
+    std::filesystem::remove_all(tmp);
+}
+
+TEST(CliIo, RenderWithALabelMap) {
+    REQUIRE_DATA(dir, "totalseg_example");
+    const std::string tmp = makeTempDir("cli-labels");
+    const std::string base = "render " + quote(dir + "/example_ct_dicom_uncompressed_gdcm") +
+                             " --size 32x32 --threads 2";
+    const Result ok =
+        run(base + " --labels " + quote(dir + "/example_seg_dicom.nii.gz") + " --label-table " +
+            quote(dir + "/labels_total_ct.tsv") + " --out " + tmp + "/l.png");
+    EXPECT_EQ(ok.exitCode, 0) << ok.output;
+    const Result info = run("info --phantom head --json", true);
+    EXPECT_EQ(info.exitCode, 0);
+    const Result bad =
+        run(base + " --labels " + quote(dir + "/example_seg.nii.gz") + " --out " + tmp + "/l.png");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(lines(bad.output), 1) << bad.output;
+    EXPECT_NE(bad.output.find("example_seg.nii.gz: label map grid"), std::string::npos)
+        << bad.output;
+    std::filesystem::remove_all(tmp);
+}
+
+}  // namespace
+}  // namespace diaphane::test

@@ -1,0 +1,227 @@
+// DICOM written by the test itself, where the right answer is known exactly: gantry tilt,
+// gaps, MONOCHROME1, BitsStored/HighBit, per-frame rescale, duplicates and several series.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "DicomWriter.h"
+#include "IoTestUtil.h"
+#include "core/Error.h"
+#include "io/VolumeLoader.h"
+#include "support/TestSupport.h"
+
+namespace diaphane::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+
+std::string errorOf(const io::LoadRequest& r) {
+    try {
+        io::loadVolume(r);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(loaded)";
+}
+
+class SyntheticDicom : public ::testing::Test {
+protected:
+    void SetUp() override { dir_ = makeTempDir("diaphane-dicom"); }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    io::LoadRequest request() const {
+        io::LoadRequest r;
+        r.path = dir_;
+        return r;
+    }
+    std::string dir_;
+};
+
+// A cone of brightness around a world point: smooth, so interpolation errors are small and a
+// misplaced slice shows as a large error.
+double cone(glm::dvec3 w) {
+    const glm::dvec3 c(0.0, 0.0, 10.0);
+    return 1000.0 * std::max(0.0, 1.0 - glm::length(w - c) / 12.0);
+}
+
+TEST_F(SyntheticDicom, TiltedSeriesIsResampledOntoTheWorld) {
+    const double tilt = 20.0 * kPi / 180.0;
+    const glm::dvec3 row(1, 0, 0), col(0, std::cos(tilt), -std::sin(tilt));
+    for (int k = 0; k < 6; ++k) {
+        DicomSpec s;
+        s.rows = s.columns = 32;
+        s.rowDirection = row;
+        s.columnDirection = col;
+        s.position =
+            glm::dvec3(-16, -16, 4.0 * k);  // the table moves along z, the gantry is tilted
+        s.instanceNumber = 6 - k;
+        for (int j = 0; j < 32; ++j)
+            for (int i = 0; i < 32; ++i)
+                s.pixels.push_back(
+                    int(std::lround(cone(s.position + double(i) * row + double(j) * col))));
+        writeDicom(path("s" + std::to_string(k) + ".dcm"), s);
+    }
+    const io::LoadedVolume v = load(request());
+    ASSERT_FALSE(v.metadata.warnings.empty());
+    EXPECT_TRUE(contains(v.metadata.warnings.front(), "gantry tilt of 20 degrees"))
+        << v.metadata.warnings.front();
+    const Volume& vol = *v.volume;
+    EXPECT_NEAR(vol.spacing().z, 4.0 * std::cos(tilt), 1e-6);
+    // Every output voxel near the cone holds the cone's value at its world position.
+    double worst = 0.0;
+    int checked = 0;
+    for (int k = 0; k < vol.dims().z; ++k)
+        for (int j = 0; j < vol.dims().y; ++j)
+            for (int i = 0; i < vol.dims().x; ++i) {
+                const glm::dvec3 w = vol.worldFromVoxel(glm::dvec3(i, j, k));
+                if (glm::length(w - glm::dvec3(0, 0, 10)) > 9.0) continue;
+                worst = std::max(worst, std::abs(vol.scalar(i, j, k) - cone(w)));
+                ++checked;
+            }
+    EXPECT_GT(checked, 200);
+    EXPECT_LT(worst, 45.0);  // a slice shifted the wrong way is off by hundreds
+    io::LoadRequest refuse = request();
+    refuse.correctGantryTilt = false;
+    EXPECT_TRUE(contains(errorOf(refuse), "gantry tilt of 20 degrees")) << errorOf(refuse);
+}
+
+TEST_F(SyntheticDicom, MissingSliceIsRefusedOrInterpolated) {
+    for (int z : {0, 1, 2, 4, 5}) {
+        DicomSpec s;
+        s.rows = s.columns = 4;
+        s.position = glm::dvec3(0, 0, z);
+        s.pixels.assign(16, 100 * z);
+        writeDicom(path("z" + std::to_string(z) + ".dcm"), s);
+    }
+    const std::string e = errorOf(request());
+    EXPECT_TRUE(contains(e, "1 missing slice")) << e;
+    EXPECT_TRUE(contains(e, "z2.dcm and z4.dcm")) << e;
+    io::LoadRequest r = request();
+    r.resampleIrregularSpacing = true;
+    const io::LoadedVolume v = load(r);
+    ASSERT_EQ(v.volume->dims(), glm::ivec3(4, 4, 6));
+    for (int k = 0; k < 6; ++k) EXPECT_FLOAT_EQ(v.volume->scalar(1, 2, k), 100.0f * k) << k;
+}
+
+TEST_F(SyntheticDicom, StoredBitsSignAndMonochrome1) {
+    // Signed 12-bit values with junk in the unused high bits.
+    DicomSpec s;
+    s.rows = 1;
+    s.columns = 4;
+    s.bitsStored = 12;
+    s.highBit = 11;
+    s.pixelRepresentation = 1;
+    s.intercept = 0;
+    for (int v : {-5, 2047, -2048, 0}) s.pixels.push_back(0xA000 | (v & 0x0FFF));
+    writeDicom(path("signed.dcm"), s);
+    io::LoadRequest r;
+    r.path = path("signed.dcm");
+    const io::LoadedVolume a = load(r);
+    EXPECT_EQ(a.volume->scalar(0, 0, 0), -5.0f);
+    EXPECT_EQ(a.volume->scalar(1, 0, 0), 2047.0f);
+    EXPECT_EQ(a.volume->scalar(2, 0, 0), -2048.0f);
+    EXPECT_EQ(a.volume->scalar(3, 0, 0), 0.0f);
+    // The 12 stored bits at the top of the word (HighBit 15).
+    s.highBit = 15;
+    s.pixelRepresentation = 0;
+    s.pixels = {1 << 4, 4095 << 4, 7 << 4, 0};
+    writeDicom(path("high.dcm"), s);
+    r.path = path("high.dcm");
+    const io::LoadedVolume b = load(r);
+    EXPECT_EQ(b.volume->scalar(0, 0, 0), 1.0f);
+    EXPECT_EQ(b.volume->scalar(1, 0, 0), 4095.0f);
+    EXPECT_EQ(b.volume->scalar(2, 0, 0), 7.0f);
+    // MONOCHROME1: the lowest stored value is the brightest; inverted before the rescale.
+    s.highBit = 11;
+    s.photometric = "MONOCHROME1";
+    s.pixels = {0, 4095, 1000, 0xF000};
+    s.slope = 2;
+    s.intercept = -100;
+    writeDicom(path("mono1.dcm"), s);
+    r.path = path("mono1.dcm");
+    const io::LoadedVolume c = load(r);
+    EXPECT_EQ(c.volume->scalar(0, 0, 0), 4095.0f * 2 - 100);
+    EXPECT_EQ(c.volume->scalar(1, 0, 0), -100.0f);
+    EXPECT_EQ(c.volume->scalar(2, 0, 0), 3095.0f * 2 - 100);
+    EXPECT_EQ(c.volume->scalar(3, 0, 0), 4095.0f * 2 - 100);  // junk bits above BitsStored ignored
+}
+
+TEST_F(SyntheticDicom, EnhancedMultiFrameWithPerFrameRescale) {
+    DicomSpec s;
+    s.rows = 2;
+    s.columns = 3;
+    s.pixelRepresentation = 0;
+    // Frames stored top to bottom; the volume is ordered along the normal regardless.
+    s.framePositions = {{0, 0, 5.0}, {0, 0, 2.5}, {0, 0, 0.0}};
+    s.frameSlopes = {1.0, 0.5, 2.0};
+    s.frameIntercepts = {0.0, -10.0, 5.0};
+    for (int f = 0; f < 3; ++f)
+        for (int p = 0; p < 6; ++p) s.pixels.push_back(100 * (f + 1) + p);
+    writeDicom(path("enhanced.dcm"), s);
+    const io::LoadedVolume v = load(request());
+    ASSERT_EQ(v.volume->dims(), glm::ivec3(3, 2, 3));
+    EXPECT_EQ(v.volume->type(), ScalarType::Float32);  // slope 0.5
+    EXPECT_NEAR(v.volume->spacing().z, 2.5, 1e-9);
+    EXPECT_NEAR(v.volume->origin().z, 0.0, 1e-9);
+    // Slice 0 is frame 3 (z = 0): (300 + p) * 2 + 5; slice 1 is frame 2: (200 + p) * 0.5 - 10.
+    EXPECT_FLOAT_EQ(v.volume->scalar(2, 1, 0), (300 + 5) * 2.0f + 5.0f);
+    EXPECT_FLOAT_EQ(v.volume->scalar(1, 0, 1), (200 + 1) * 0.5f - 10.0f);
+    EXPECT_FLOAT_EQ(v.volume->scalar(0, 0, 2), 100.0f);
+}
+
+TEST_F(SyntheticDicom, SignedCtWithInterceptStaysInt16) {
+    DicomSpec s;
+    s.rows = s.columns = 2;
+    s.intercept = -1024;
+    s.pixels = {0, 24, 1024, 3000};
+    writeDicom(path("ct.dcm"), s);
+    const io::LoadedVolume v = load(request());
+    EXPECT_EQ(v.volume->type(), ScalarType::Int16);
+    EXPECT_EQ(v.volume->valueRange(), glm::dvec2(-1024.0, 1976.0));
+}
+
+TEST_F(SyntheticDicom, DuplicatesAndSeveralSeries) {
+    for (int z = 0; z < 3; ++z) {
+        DicomSpec s;
+        s.rows = s.columns = 4;
+        s.position = glm::dvec3(0, 0, 2.0 * z);
+        s.pixels.assign(16, z);
+        writeDicom(path("a" + std::to_string(z) + ".dcm"), s);
+        s.seriesUid = "1.2.826.0.1.3680043.9.2";
+        s.rows = s.columns = 8;
+        s.pixels.assign(64, z);
+        std::filesystem::create_directories(path("sub"));
+        writeDicom(path("sub/b" + std::to_string(z) + ".dcm"), s);
+    }
+    writeText(path("README"), "not DICOM");
+    const auto series = io::scanSeries(request());
+    ASSERT_EQ(series.size(), 2u);
+    EXPECT_EQ(series[0].dims, glm::ivec3(4, 4, 3));
+    EXPECT_EQ(series[1].dims, glm::ivec3(8, 8, 3));
+    EXPECT_EQ(series[0].fileCount, 3u);
+    EXPECT_TRUE(series[0].problem.empty());
+    io::LoadRequest r = request();
+    r.seriesId = series[1].id;
+    EXPECT_EQ(load(r).volume->dims(), glm::ivec3(8, 8, 3));
+    // A second file at an existing position.
+    DicomSpec dup;
+    dup.rows = dup.columns = 4;
+    dup.position = glm::dvec3(0, 0, 2.0);
+    dup.pixels.assign(16, 9);
+    writeDicom(path("a9.dcm"), dup);
+    r.seriesId = series[0].id;
+    const std::string e = errorOf(r);
+    EXPECT_TRUE(contains(e, "two slices at the same position (0, 0, 2)")) << e;
+    EXPECT_TRUE(contains(e, "a1.dcm") && contains(e, "a9.dcm")) << e;
+    const auto again = io::scanSeries(request());
+    EXPECT_TRUE(contains(again[0].problem, "same position")) << again[0].problem;
+}
+
+}  // namespace
+}  // namespace diaphane::test

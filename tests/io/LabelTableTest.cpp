@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include "IoTestUtil.h"
+#include "core/Error.h"
+#include "core/Presets.h"
+#include "io/LabelTable.h"
+
+namespace diaphane::test {
+namespace {
+
+TEST(LabelTable, ReadsTsvSlicerAndItkSnapTables) {
+    const io::LabelTable tsv = io::LabelTable::parse(
+        "key\tname\tr\tg\tb\n1\tspleen\t0.0\t1.0\t0.0\n2\tkidney_right\t0.0\t0.0\t1.0\n", "t.tsv");
+    ASSERT_EQ(tsv.entries().size(), 2u);
+    EXPECT_EQ(tsv.find(1)->name, "spleen");
+    EXPECT_EQ(tsv.find(1)->color, glm::u8vec3(0, 255, 0));
+    EXPECT_EQ(tsv.labelOfColor({0, 0, 255}), 2);
+    const io::LabelTable slicer = io::LabelTable::parse(
+        "# Slicer\n0 background 0 0 0 0\n7 prostate 128 174 128 255\n", "s.txt");
+    EXPECT_EQ(slicer.find(7)->color, glm::u8vec3(128, 174, 128));
+    const io::LabelTable snap = io::LabelTable::parse(
+        "################################################\n"
+        "    0     0    0    0        0  0  0    \"Clear Label\"\n"
+        "    3   255  255    0        1  1  1    \"Label 3 with spaces\"\n",
+        "snap.txt");
+    EXPECT_EQ(snap.find(3)->name, "Label 3 with spaces");
+    EXPECT_EQ(snap.find(3)->color, glm::u8vec3(255, 255, 0));
+    EXPECT_THROW(io::LabelTable::parse("1 a\n1 b\n", "dup.txt"), Error);
+    EXPECT_THROW(io::LabelTable::parse("1 a\nx b\n", "bad.txt"), Error);
+    EXPECT_THROW(io::LabelTable::parse("1 a 300 0 0\n", "range.txt"), Error);
+}
+
+TEST(LabelTable, MaterialsCoverOneLabelEach) {
+    const io::LabelTable t = io::LabelTable::parse("1 liver 255 0 0\n5 bone 255 255 255\n", "t");
+    const auto m = t.materials({0, 1, 5, 9});
+    ASSERT_EQ(m.size(), 3u);  // background 0 gets none
+    EXPECT_EQ(m[0].name, "liver");
+    EXPECT_FLOAT_EQ(m[0].membership(1.0), 1.0f);
+    EXPECT_FLOAT_EQ(m[0].membership(2.0), 0.0f);
+    EXPECT_FLOAT_EQ(m[1].membership(5.0), 1.0f);
+    EXPECT_FLOAT_EQ(m[1].membership(4.0), 0.0f);
+    EXPECT_EQ(m[2].name, "label 9");  // not in the table: numbered
+    EXPECT_NEAR(m[0].color.r, 1.0f, 1e-6);
+    EXPECT_NEAR(m[0].color.g, 0.0f, 1e-6);
+    EXPECT_NE(io::LabelTable::generatedColor(1), io::LabelTable::generatedColor(2));
+}
+
+TEST(Presets, ChooseByModalityAndData) {
+    Volume ct(glm::ivec3(8), ScalarType::Int16);
+    ct.setScalar(0, 0, 0, -1000.0f);
+    ct.setScalar(1, 0, 0, 1200.0f);
+    EXPECT_EQ(choosePreset(ct, "CT"), "ct-bone");
+    EXPECT_EQ(choosePreset(ct, ""), "ct-bone");  // HU-like without a modality
+    EXPECT_EQ(choosePreset(ct, "MR"), "mr");
+    Volume rgb(glm::ivec3(8), ScalarType::RGB8);
+    EXPECT_EQ(choosePreset(rgb, ""), "color");
+    Volume u8(glm::ivec3(8), ScalarType::UInt8);
+    EXPECT_EQ(choosePreset(u8, ""), "scalar");
+    for (const std::string& name : presetNames())
+        EXPECT_FALSE(presetMaterials(name, ct).empty()) << name;
+    EXPECT_THROW(presetMaterials("nope", ct), Error);
+    // CT bone is opaque, soft tissue faint.
+    const auto bone = presetMaterials("ct-bone", ct);
+    float boneOpacity = 0, softOpacity = 1;
+    for (const Material& m : bone) {
+        if (m.membership(1000.0) > 0.9f) boneOpacity = m.opacity;
+        if (m.membership(40.0) > 0.9f) softOpacity = m.opacity;
+    }
+    EXPECT_GT(boneOpacity, 0.5f);
+    EXPECT_LT(softOpacity, 0.05f);
+}
+
+TEST(Presets, HistogramPresetsSeparateForegroundFromBackground) {
+    // Half background at 10, half foreground at 200: Otsu splits between them.
+    Volume v(glm::ivec3(16, 16, 16), ScalarType::UInt16);
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 16; ++i) v.setScalar(i, j, k, i < 8 ? 10.0f : 200.0f);
+    const double t = otsuThreshold(v);
+    EXPECT_GT(t, 10.0);
+    EXPECT_LE(t, 200.0);
+    const auto m = presetMaterials("mr", v);
+    ASSERT_EQ(m.size(), 1u);
+    EXPECT_LT(m[0].membership(10.0), 0.01f);
+    EXPECT_GT(m[0].membership(200.0), 0.5f);
+}
+
+}  // namespace
+}  // namespace diaphane::test
