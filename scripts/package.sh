@@ -26,6 +26,6 @@ rm -f "$build"/diaphane_*.deb
 (cd "$build" && cpack -G DEB) >&2
 deb=$(ls "$build"/diaphane_*.deb)
 if [ "$run_lintian" = 1 ]; then
-    lintian --info --display-info "$deb" >&2 || true
+    lintian --display-info --pedantic "$deb" >&2 || true
 fi
 echo "$(pwd)/$deb"
