@@ -169,6 +169,7 @@ Json documentJson(const Project& p, const std::string& projectFile) {
                        {"templatesPerSample", s.templatesPerSample},
                        {"packedTemplates", s.packedTemplates},
                        {"templateBoundaries", s.templateBoundaries},
+                       {"multipleScattering", s.multipleScattering},
                        {"lightVolume", Json{{"downsample", s.lightVolume.downsample},
                                             {"globalShadow", s.lightVolume.globalShadow},
                                             {"templatesPerCell", s.lightVolume.templatesPerCell}}},
@@ -426,6 +427,7 @@ void readRender(ProjectJsonReader r, RenderSettings& s, PathTraceSettings& pt) {
     s.templatesPerSample = int(r.integer("templatesPerSample", s.templatesPerSample, 1, 64));
     s.packedTemplates = r.boolean("packedTemplates", s.packedTemplates);
     s.templateBoundaries = r.boolean("templateBoundaries", s.templateBoundaries);
+    s.multipleScattering = r.boolean("multipleScattering", s.multipleScattering);
     ProjectJsonReader lv = r.object("lightVolume");
     s.lightVolume.downsample = int(lv.integer("downsample", s.lightVolume.downsample, 1, 4));
     if (s.lightVolume.downsample == 3) lv.fail("downsample", "expected 1, 2 or 4, got 3");

@@ -467,6 +467,42 @@ TEST(ProjectSave, KillingTheWriterMidWriteKeepsThePreviousFile) {
     EXPECT_GT(sawNew, 0);
 }
 
+// --- the model ---------------------------------------------------------------------------------
+
+// The number of fields of an aggregate: the most initializers T{...} takes (each Any converts to
+// any member type, so no brace elision happens).
+struct Any {
+    template <class T>
+    operator T() const;
+};
+template <class T, class... A>
+constexpr std::size_t fieldCount() {
+    if constexpr (requires { T{A{}..., Any{}}; }) {
+        return fieldCount<T, A..., Any>();
+    } else {
+        return sizeof...(A);
+    }
+}
+
+// A field added to the model must be saved too: when one of these fails, write and read the
+// new field in core/src/Project.cpp, document it in docs/PROJECT_FORMAT.md, set it in
+// everySettingProject and compare it in expectSameProject, then update the count here.
+TEST(ProjectModel, EveryFieldOfTheSavedStructsIsKnown) {
+    EXPECT_EQ(fieldCount<RenderSettings>(), 15u) << "RenderSettings";
+    EXPECT_EQ(fieldCount<LightVolumeOptions>(), 3u) << "LightVolumeOptions";
+    EXPECT_EQ(fieldCount<Clipping>(), 6u) << "Clipping";
+    EXPECT_EQ(fieldCount<Material>(), 10u) << "Material";
+    EXPECT_EQ(fieldCount<TemplateSettings>(), 5u) << "TemplateSettings";
+    EXPECT_EQ(fieldCount<Light>(), 5u) << "Light";
+    EXPECT_EQ(fieldCount<Lighting>(), 2u) << "Lighting";
+    EXPECT_EQ(fieldCount<Camera>(), 7u) << "Camera";
+    EXPECT_EQ(fieldCount<OpacityPoint>(), 2u) << "OpacityPoint";
+    EXPECT_EQ(fieldCount<ColorStop>(), 2u) << "ColorStop";
+    EXPECT_EQ(fieldCount<ToneMapping>(), 3u) << "ToneMapping";
+    EXPECT_EQ(fieldCount<PathTraceSettings>(), 8u) << "PathTraceSettings";
+    EXPECT_EQ(fieldCount<ProjectDataSource>(), 13u) << "ProjectDataSource";
+}
+
 // --- the document -----------------------------------------------------------------------------
 
 // Every key the writer emits is documented in docs/PROJECT_FORMAT.md (as `key`).

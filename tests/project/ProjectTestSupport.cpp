@@ -90,7 +90,8 @@ Project everySettingProject(const std::string& dataDir, bool createFiles) {
     s.templatesPerSample = 3;
     s.packedTemplates = true;
     s.templateBoundaries = false;
-    s.lightVolume = {4, true, 5};
+    s.multipleScattering = false;
+    s.lightVolume = {4, false, 5};
     s.clipping.cropEnabled = true;
     s.clipping.cropMin = {-50.0, -std::numeric_limits<double>::infinity(), -10.5};
     s.clipping.cropMax = {60.0, 70.0, std::numeric_limits<double>::infinity()};
@@ -146,6 +147,7 @@ void expectSameProject(const Project& a, const Project& b) {
     EXPECT_EQ(s.templatesPerSample, t.templatesPerSample);
     EXPECT_EQ(s.packedTemplates, t.packedTemplates);
     EXPECT_EQ(s.templateBoundaries, t.templateBoundaries);
+    EXPECT_EQ(s.multipleScattering, t.multipleScattering);
     EXPECT_EQ(s.lightVolume, t.lightVolume);
     EXPECT_EQ(s.clipping, t.clipping);
     EXPECT_EQ(a.pathTrace.samplesPerPixel, b.pathTrace.samplesPerPixel);
