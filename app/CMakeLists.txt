@@ -3,6 +3,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(diaphane-cli
     cli/Args.cpp
     cli/InfoCommand.cpp
+    cli/MovieCommand.cpp
     cli/RenderCommand.cpp
     cli/SceneSource.cpp
     cli/TemplatesCommand.cpp
@@ -11,6 +12,8 @@ add_executable(diaphane-cli
 target_link_libraries(diaphane-cli PRIVATE diaphane_core diaphane_io diaphane_render
                       nlohmann_json::nlohmann_json diaphane_warnings)
 target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERSION}")
+# render/movie --project: projects, their data through io/, movies and screenshots.
+target_link_libraries(diaphane-cli PRIVATE diaphane_export diaphane_project_io)
 
 # Installed by the Debian package (packaging/); the GUI once app/gui defines it.
 install(TARGETS diaphane-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

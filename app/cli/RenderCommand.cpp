@@ -69,8 +69,10 @@ int runRender(const ArgList& argv) {
                                    "no-boundaries", "gpu",         "no-global-shadow"};
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
+    valued.insert("project");
     const Args args(argv, valued, flags, 1);
 
+    if (args.has("project")) return renderProject(args, valued, flags);
     const auto out = args.get("out");
     if (!out) throw UsageError("render needs --out FILE.png");
     RenderSettings settings;

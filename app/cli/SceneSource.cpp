@@ -6,6 +6,8 @@
 #include "core/Error.h"
 #include "core/Phantoms.h"
 #include "core/Presets.h"
+#include "core/ProjectScene.h"
+#include "export/ProjectVolume.h"
 #include "io/LabelVolume.h"
 #include "io/VolumeLoader.h"
 
@@ -98,6 +100,17 @@ Scene loadScene(const Args& args) {
     // Warnings only once the scene is complete, so a failure stays one line.
     printWarnings(loaded);
     return sceneOf(loaded.volume, presetMaterials(preset, *loaded.volume));
+}
+
+LoadedProject loadProject(const std::string& file) {
+    LoadedProject p;
+    p.project = readProject(file);
+    std::vector<std::string> warnings;
+    p.scene = sceneFromProject(p.project, exporting::projectVolumeLoader(&warnings), file);
+    for (const std::string& w : warnings) {
+        std::fprintf(stderr, "diaphane-cli: warning: %s\n", w.c_str());
+    }
+    return p;
 }
 
 }  // namespace diaphane::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "Args.h"
+#include "core/Project.h"
 #include "core/Scene.h"
 #include "io/LoadRequest.h"
 
@@ -26,5 +27,14 @@ io::LoadRequest loadRequest(const Args& args);
 /// The scene to render: the phantom, or the volume at PATH with materials from its preset
 /// (or, with --labels, the label map with one material per label). Load warnings go to stderr.
 Scene loadScene(const Args& args);
+
+/// A project file and the scene it describes (render/movie --project FILE): the phantom, or
+/// the data through export/ProjectVolume.h, as the application loads it. Load warnings go to
+/// stderr.
+struct LoadedProject {
+    Project project;
+    Scene scene;
+};
+LoadedProject loadProject(const std::string& file);
 
 }  // namespace diaphane::cli

@@ -25,6 +25,10 @@ void printUsage(FILE* to) {
                  "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
                  "          [--no-boundaries]\n"
                  "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
+                 "  render  --project FILE.diaphane --out FILE.png [--size WxH] [--threads N]\n"
+                 "  movie   --project FILE.diaphane --turntable --out FILE.mp4|FOLDER\n"
+                 "          [--frames N | --duration SEC] [--size WxH] [--fps F] [--crf Q]\n"
+                 "          [--azimuth-sweep DEG] [--elevation-swing DEG] [--threads N]\n"
                  "  info    --phantom NAME [--color] [--json]\n"
                  "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
                  "          [--refractive-index N] [--merge-grid G] [--json]\n");
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
         if (command == "render") return runRender(args);
         if (command == "info") return runInfo(args);
         if (command == "templates") return runTemplates(args);
+        if (command == "movie") return runMovie(args);
         throw UsageError("unknown command '" + command + "' (try --help)");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "diaphane-cli: error: %s\n", e.what());

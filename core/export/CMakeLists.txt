@@ -17,3 +17,11 @@ target_link_libraries(diaphane_export
     PRIVATE PkgConfig::FFMPEG diaphane_warnings
 )
 
+# diaphane_project_io: a project's data through io/ (export/ProjectVolume.h), one mapping for the
+# CLI and the application.
+add_library(diaphane_project_io STATIC src/ProjectVolume.cpp)
+target_include_directories(diaphane_project_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(diaphane_project_io
+    PUBLIC diaphane_core diaphane_io
+    PRIVATE diaphane_warnings
+)

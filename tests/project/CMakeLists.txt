@@ -17,3 +17,12 @@ target_link_libraries(project_tests PRIVATE diaphane_project_test_support diapha
                       GTest::gtest_main diaphane_warnings)
 gtest_discover_tests(project_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS project)
 
+if(TARGET diaphane-cli)
+    add_executable(project_cli_tests ProjectCliTest.cpp)
+    target_link_libraries(project_cli_tests PRIVATE diaphane_project_test_support diaphane_export
+                          GTest::gtest_main diaphane_warnings)
+    target_compile_definitions(project_cli_tests PRIVATE DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>")
+    add_dependencies(project_cli_tests diaphane-cli)
+    gtest_discover_tests(project_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS project)
+endif()
+
