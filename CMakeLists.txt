@@ -24,9 +24,12 @@ find_package(PNG REQUIRED)
 # libepoxy: the GL loader of render/ (serves EGL and Qt contexts alike).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET GLOBAL epoxy)
+# Qt 6 Widgets for ui/ and the diaphane application; Concurrent runs loads off the UI thread.
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent)
 
 add_subdirectory(core)
 add_subdirectory(render)
+add_subdirectory(ui)
 add_subdirectory(app)
 # The Debian package: desktop files, icons, man pages and CPack (after the targets it installs).
 add_subdirectory(packaging)

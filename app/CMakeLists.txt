@@ -15,6 +15,9 @@ target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERS
 # render/movie --project: projects, their data through io/, movies and screenshots.
 target_link_libraries(diaphane-cli PRIVATE diaphane_export diaphane_project_io)
 
+# diaphane: the desktop application (ui/).
+add_subdirectory(gui)
+
 # Installed by the Debian package (packaging/); the GUI once app/gui defines it.
 install(TARGETS diaphane-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET diaphane)

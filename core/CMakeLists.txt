@@ -43,8 +43,8 @@ target_link_libraries(diaphane_core
 )
 target_link_libraries(diaphane_core PUBLIC diaphane_sanitizers)
 
-# Movie export (FFmpeg) and the project's data loading through io/; see export/CMakeLists.txt.
-add_subdirectory(export)
-
 # File readers (DCMTK, OpenJPEG) behind one interface; see io/CMakeLists.txt.
 add_subdirectory(io)
+
+# Movie export (FFmpeg) and the project's data loading through io/; see export/CMakeLists.txt.
+add_subdirectory(export)

@@ -19,7 +19,8 @@ PACKAGES=(
     # import
     libdcmtk-dev libopenjp2-7-dev libvtk9-dev libjpeg-dev libtiff-dev
     # render / ui
-    qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libegl-dev libepoxy-dev
+    qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-qpa-plugins imagemagick
+    libgl-dev libegl-dev libepoxy-dev
     libgl1-mesa-dri libegl-mesa0 mesa-utils
     # movies
     libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg

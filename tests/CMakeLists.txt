@@ -78,9 +78,6 @@ add_test(NAME core_layering
     COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(core_layering PROPERTIES LABELS core)
 
-# The Debian package, built with cpack from this build tree and run from a dpkg -x root.
-add_subdirectory(packaging)
-
 # File readers (core/io): the corpora under ../shared/data and Debian's pydicom test files,
 # plus synthetic files written to a temporary folder.
 if(TARGET diaphane_io)
@@ -114,8 +111,16 @@ if(TARGET diaphane_io)
     endif()
 endif()
 
+# The Debian package, built with cpack from this build tree and run from a dpkg -x root.
+add_subdirectory(packaging)
+
 # libFuzzer targets for the readers (clang only; see fuzz/CMakeLists.txt).
 option(DIAPHANE_FUZZ "Build the libFuzzer targets of the file readers (needs clang)" OFF)
 if(DIAPHANE_FUZZ)
     add_subdirectory(fuzz)
+endif()
+
+# The desktop application (ui/): models without a window, the window under Xvfb (label gui).
+if(TARGET diaphane_ui)
+    add_subdirectory(ui)
 endif()

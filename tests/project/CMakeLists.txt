@@ -26,3 +26,12 @@ if(TARGET diaphane-cli)
     gtest_discover_tests(project_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS project)
 endif()
 
+# The application's side: ProjectController and ExportController without a window (offscreen).
+if(TARGET diaphane_ui AND TARGET diaphane-cli)
+    add_executable(project_gui_tests ProjectGuiTest.cpp ProjectGuiTestMain.cpp)
+    target_link_libraries(project_gui_tests PRIVATE diaphane_ui diaphane_project_test_support
+                          GTest::gtest diaphane_warnings)
+    target_compile_definitions(project_gui_tests PRIVATE DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>")
+    add_dependencies(project_gui_tests diaphane-cli)
+    gtest_discover_tests(project_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "project;gui")
+endif()

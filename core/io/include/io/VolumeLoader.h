@@ -17,8 +17,10 @@ namespace diaphane::io {
 /// Loads the volume the request names (for DICOM, the series request.seriesId names).
 LoadedVolume loadVolume(const LoadRequest& request);
 
-/// Lists what request.path holds, from headers only: every DICOM series found (recursively),
-/// or one entry for any other format. Throws when nothing loadable is there.
+/// Lists what request.path holds: every DICOM series found (recursively; from the headers
+/// only), or one entry for any other format (which is loaded to describe it). A series that
+/// would not load as it is says why in SeriesInfo::problem. Throws when nothing loadable is
+/// there.
 std::vector<SeriesInfo> scanSeries(const LoadRequest& request);
 
 /// The format of a path (file or folder), from extension, magic bytes and folder contents.

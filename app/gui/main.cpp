@@ -1,0 +1,55 @@
+// diaphane: the desktop application. Parses the command line, asks Qt for an OpenGL 4.5 core
+// context (the GPU renderer's; without one the viewport falls back to the CPU renderer), builds
+// the main window on the demo and runs the event loop.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include "ui/MainWindow.h"
+#include "ui/OpenController.h"
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Diaphane"));
+    QApplication::setApplicationName(QStringLiteral("Diaphane"));
+    QApplication::setApplicationVersion(QStringLiteral(DIAPHANE_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Volume rendering with scatterer templates."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption cpu(QStringLiteral("cpu"),
+                                 QStringLiteral("Render on the CPU only (no GPU renderer)."));
+    const QCommandLineOption gpu(
+        QStringLiteral("gpu"),
+        QStringLiteral("Use the GPU renderer even on a software rasteriser (llvmpipe)."));
+    const QCommandLineOption freshLayout(QStringLiteral("default-layout"),
+                                         QStringLiteral("Ignore the saved window layout."));
+    parser.addOption(cpu);
+    parser.addOption(gpu);
+    parser.addOption(freshLayout);
+    parser.addPositionalArgument(QStringLiteral("path"),
+                                 QStringLiteral("A volume file or folder to open (else the demo)."),
+                                 QStringLiteral("[path]"));
+    parser.process(app);
+
+    diaphane::ui::MainWindow::Options options;
+    using Policy = diaphane::ui::ViewportWidget::GpuPolicy;
+    options.gpuPolicy = parser.isSet(cpu)   ? Policy::Never
+                        : parser.isSet(gpu) ? Policy::Always
+                                            : Policy::Auto;
+    options.restoreLayout = !parser.isSet(freshLayout);
+    diaphane::ui::MainWindow window(options);
+    window.show();
+    if (!parser.positionalArguments().isEmpty()) {
+        const QString path = parser.positionalArguments().front();
+        QTimer::singleShot(0, &window, [&window, path] { window.opener()->openPath(path); });
+    }
+    return app.exec();
+}

@@ -1,0 +1,223 @@
+// The application as a user sees it, under Xvfb: the window opens on the demo, its viewport
+// shows the renderer's image, edits change it and regenerate only what they touch, undo brings
+// the picture back, the standard views and the saved layout work.
+
+#include <gtest/gtest.h>
+
+#include <QDockWidget>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <memory>
+
+#include "UiTestSupport.h"
+#include "render/GpuRayCaster.h"
+#include "ui/MainWindow.h"
+#include "ui/OrientationMarker.h"
+#include "ui/SceneDocument.h"
+#include "ui/TransferFunctionEditorModel.h"
+#include "ui/ViewportWidget.h"
+#include "ui/ViewportWindow.h"
+
+namespace diaphane::ui {
+namespace {
+
+using test::compare;
+
+constexpr int kW = 160, kH = 120;  // small: llvmpipe and the CPU reference are slow
+
+class AppTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+        QSettings().clear();
+        MainWindow::Options options;
+        options.restoreLayout = false;
+        window_ = std::make_unique<MainWindow>(options);
+        window_->viewport()->setFixedSize(kW, kH);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+        ASSERT_TRUE(test::waitForViewport(viewport())) << window_->rendererStatus().toStdString();
+    }
+    ViewportWidget* viewport() const { return window_->viewport(); }
+    SceneDocument* doc() const { return window_->document(); }
+    std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(AppTest, StartsOnTheDemoAndItsViewportShowsTheRenderersImage) {
+    EXPECT_TRUE(window_->windowTitle().contains(QStringLiteral("Demo")))
+        << window_->windowTitle().toStdString();
+    EXPECT_EQ(doc()->renderSettings().method, Method::Templates);
+    EXPECT_TRUE(doc()->scene().volume->isColor());
+    // Templates on a hardware GPU, else on the CPU reference; the status bar says which.
+    const bool gpu = viewport()->backend() == ViewportWidget::Backend::Gpu;
+    EXPECT_EQ(gpu, !viewport()->softwareGl() && render::gpuRendersMethod(Method::Templates));
+    EXPECT_TRUE(window_->rendererStatus().contains(gpu ? QStringLiteral("GPU ray caster")
+                                                       : QStringLiteral("CPU reference")))
+        << window_->rendererStatus().toStdString();
+    EXPECT_TRUE(window_->frameStatus().contains(QStringLiteral("templates")))
+        << window_->frameStatus().toStdString();
+
+    const QImage shown = test::viewportImage(viewport());
+    ASSERT_EQ(shown.size(), QSize(kW, kH));
+    const double foreground = test::foregroundFraction(shown);
+    EXPECT_GT(foreground, 0.2) << "the head fills much of the view";
+    const QImage reference = test::rendererReference(*viewport(), *doc(), kW, kH);
+    const test::ImageDiff d = compare(shown, reference);
+    EXPECT_LE(d.maxChannel, 2) << "mean " << d.meanAbs;
+    if (d.maxChannel > 2) test::saveForFailure(QStringLiteral("demo"), shown, reference);
+}
+
+TEST_F(AppTest, AnEditChangesTheImageRegeneratesOnlyThatMaterialAndUndoRestoresIt) {
+    const QImage before = test::viewportImage(viewport());
+    QSignalSpy templates(viewport(), &ViewportWidget::templatesUpdated);
+    TransferFunctionEditorModel* model = window_->editorModel();
+    const auto& mats = doc()->scene().materials;
+    const int skin = int(
+        std::find_if(mats.begin(), mats.end(), [](const Material& m) { return m.name == "skin"; }) -
+        mats.begin());
+    ASSERT_LT(skin, int(mats.size()));
+    model->editMaterial(skin, QStringLiteral("Change opacity of skin"), 0,
+                        [](Material& m) { m.opacity = 0.8f; });
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    ASSERT_GE(templates.count(), 1);
+    const auto stats = templates.last().at(0).value<TemplateLibrary::UpdateStats>();
+    EXPECT_EQ(stats.regenerated, std::vector<int>{skin}) << "exactly the edited material";
+    EXPECT_FALSE(stats.reused.empty()) << "the others kept their templates";
+    EXPECT_TRUE(window_->templateStatus().contains(QStringLiteral("1 regenerated")))
+        << window_->templateStatus().toStdString();
+
+    const QImage edited = test::viewportImage(viewport());
+    const test::ImageDiff changed = compare(before, edited);
+    EXPECT_GT(changed.meanAbs, 1.0) << "denser skin must show";
+    EXPECT_GT(changed.fractionOver2, 0.1);
+    EXPECT_LE(compare(edited, test::rendererReference(*viewport(), *doc(), kW, kH)).maxChannel, 2);
+
+    window_->document()->undoStack()->undo();
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    const QImage undone = test::viewportImage(viewport());
+    const test::ImageDiff back = compare(undone, before);
+    EXPECT_EQ(back.maxChannel, 0) << "undo restores the previous image exactly";
+    if (back.maxChannel) test::saveForFailure(QStringLiteral("undo"), undone, before);
+}
+
+TEST_F(AppTest, StandardViewsTurnTheCameraAndTheMarker) {
+    // Shortcuts go to the active window (there is no window manager under Xvfb to activate it).
+    window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+    QTest::keyClick(window_.get(), Qt::Key_2, Qt::ControlModifier);  // View > Posterior
+    EXPECT_DOUBLE_EQ(doc()->scene().camera.azimuthDeg, 180.0);
+    EXPECT_EQ(OrientationMarker::letterToward(doc()->scene().camera, {1, 0}), 'R');
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    const QImage back = test::viewportImage(viewport());
+    QTest::keyClick(window_.get(), Qt::Key_0, Qt::ControlModifier);  // View > Reset
+    EXPECT_DOUBLE_EQ(doc()->scene().camera.azimuthDeg, 0.0);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    EXPECT_GT(compare(back, test::viewportImage(viewport())).meanAbs, 0.5)
+        << "the face and the back of the head differ";
+}
+
+TEST_F(AppTest, DraggingInTheViewOrbitsWithPreviewsThenRefines) {
+    const double azimuth = doc()->scene().camera.azimuthDeg;
+    QSignalSpy frames(viewport(), &ViewportWidget::frameShown);
+    // CPU frames are painted by the widget itself, so the mouse goes to it (over GPU frames the
+    // native surface receives it and passes it on).
+    viewport()->setGpuPolicy(ViewportWidget::GpuPolicy::Never);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    const QPoint c(kW / 2, kH / 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, c);
+    for (int i = 1; i <= 5; ++i) {
+        QTest::mouseMove(viewport(), c + QPoint(6 * i, 0));
+        QTest::qWait(20);
+    }
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, c + QPoint(30, 0));
+    EXPECT_NEAR(doc()->scene().camera.azimuthDeg, azimuth - 30 * 0.4, 1e-9);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    bool sawPreview = false;
+    for (const auto& args : frames) sawPreview |= args.at(0).value<RenderedFrame>().preview;
+    EXPECT_TRUE(sawPreview) << "a preview while dragging";
+    EXPECT_FALSE(viewport()->lastFrame().preview) << "full quality when idle";
+    EXPECT_EQ(viewport()->lastFrame().size, QSize(kW, kH));
+    EXPECT_EQ(doc()->undoStack()->count(), 0) << "navigation is not an undoable edit";
+}
+
+// Phong runs on the GPU ray caster in the viewport's own context; its image must match the same
+// renderer's headless (EGL) image of the same scene.
+TEST_F(AppTest, GpuViewportMatchesTheGpuRenderersOffscreenImage) {
+    // On llvmpipe the application prefers the CPU reference (a software "GPU" frame would block
+    // the window); --gpu, as here, uses the GPU renderer anyway.
+    viewport()->setGpuPolicy(ViewportWidget::GpuPolicy::Always);
+    RenderSettings s = doc()->renderSettings();
+    s.method = Method::Phong;
+    doc()->setRenderSettings(s, QStringLiteral("Phong"));
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    if (viewport()->backend() != ViewportWidget::Backend::Gpu) {
+        GTEST_SKIP() << "the viewport has no GPU renderer: "
+                     << viewport()->rendererDescription().toStdString();
+    }
+    EXPECT_TRUE(window_->rendererStatus().startsWith(QStringLiteral("GPU ray caster")));
+    // Over GPU frames the mouse reaches the native surface, which hands it to the viewport.
+    const double azimuth = doc()->scene().camera.azimuthDeg;
+    QWindow* surface = viewport()->surface();
+    QTest::mousePress(surface, Qt::LeftButton, {}, QPoint(kW / 2, kH / 2));
+    QTest::mouseMove(surface, QPoint(kW / 2 + 20, kH / 2));
+    QTest::mouseRelease(surface, Qt::LeftButton, {}, QPoint(kW / 2 + 20, kH / 2));
+    EXPECT_NEAR(doc()->scene().camera.azimuthDeg, azimuth - 20 * 0.4, 1e-9);
+    viewport()->showStandardView(StandardView::Anterior);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    const QImage shown = test::viewportImage(viewport());
+    std::string why;
+    const QImage reference = test::gpuReference(*doc(), kW, kH, &why);
+    if (reference.isNull()) GTEST_SKIP() << "no headless GPU context: " << why;
+    EXPECT_GT(test::foregroundFraction(shown), 0.2);
+    const test::ImageDiff d = compare(shown, reference);
+    EXPECT_LE(d.maxChannel, 2) << "mean " << d.meanAbs;
+    if (d.maxChannel > 2) test::saveForFailure(QStringLiteral("gpu"), shown, reference);
+    // And the CPU reference agrees within the GPU renderer's own tolerance.
+    EXPECT_LT(compare(shown, test::cpuReference(*doc(), kW, kH)).meanAbs, 2.0);
+}
+
+TEST_F(AppTest, CropAndClipCutTheVolumeInTheView) {
+    const QImage whole = test::viewportImage(viewport());
+    Clipping c;
+    c.cropEnabled = true;
+    glm::dvec3 lo, hi;
+    doc()->scene().worldBounds(lo, hi);
+    c.cropMin = lo;
+    c.cropMax = hi;
+    c.cropMax.x = 0.5 * (lo.x + hi.x);  // keep the patient's right half: the left of the view
+    doc()->setClipping(c, QStringLiteral("Crop"));
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    const QImage cropped = test::viewportImage(viewport());
+    const QImage right = cropped.copy(kW / 2 + 8, 0, kW / 2 - 8, kH);
+    const QImage left = cropped.copy(0, 0, kW / 2 - 8, kH);
+    EXPECT_LT(test::foregroundFraction(right), 0.02) << "the patient's left half is gone";
+    EXPECT_GT(test::foregroundFraction(left), 0.2);
+    EXPECT_LE(compare(cropped, test::rendererReference(*viewport(), *doc(), kW, kH)).maxChannel, 2);
+    doc()->undoStack()->undo();
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    EXPECT_EQ(compare(test::viewportImage(viewport()), whole).maxChannel, 0);
+}
+
+TEST(AppLayout, TheWindowLayoutPersists) {
+    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+    QSettings().clear();
+    {
+        MainWindow window;
+        window.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+        auto* data = window.findChild<QDockWidget*>(QStringLiteral("dock.data"));
+        ASSERT_TRUE(data);
+        data->hide();
+        window.close();
+    }
+    MainWindow restored;
+    restored.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&restored));
+    EXPECT_FALSE(restored.findChild<QDockWidget*>(QStringLiteral("dock.data"))->isVisible());
+    EXPECT_TRUE(restored.findChild<QDockWidget*>(QStringLiteral("dock.materials"))->isVisible());
+    QSettings().clear();
+}
+
+}  // namespace
+}  // namespace diaphane::ui

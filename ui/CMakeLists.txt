@@ -1,0 +1,84 @@
+# diaphane_ui: the Qt 6 widgets of the desktop application and the Qt-side models they edit
+# (SceneDocument, TransferFunctionEditorModel, ...), which tests drive without a window.
+# core/ stays Qt-free; render/ draws into the viewport's QOpenGLWidget context.
+add_library(diaphane_ui STATIC
+    include/ui/CameraController.h
+    include/ui/ChangeValue.h
+    include/ui/ColorButton.h
+    include/ui/CpuRenderService.h
+    include/ui/CropClipInteractor.h
+    include/ui/CropClipPanel.h
+    include/ui/DataInfoPanel.h
+    include/ui/DemoScene.h
+    include/ui/EventLoopLatencyProbe.h
+    include/ui/ExportController.h
+    include/ui/ExportOptions.h
+    include/ui/LightSphereMapping.h
+    include/ui/LightSphereWidget.h
+    include/ui/LightingPanel.h
+    include/ui/MainWindow.h
+    include/ui/MaterialPanel.h
+    include/ui/MovieDialog.h
+    include/ui/OpenController.h
+    include/ui/OrientationMarker.h
+    include/ui/ProjectController.h
+    include/ui/RecentFiles.h
+    include/ui/RenderRequest.h
+    include/ui/RenderedFrame.h
+    include/ui/ScatteringPanel.h
+    include/ui/SceneDocument.h
+    include/ui/SceneFromVolume.h
+    include/ui/ScreenshotDialog.h
+    include/ui/SeriesChooserDialog.h
+    include/ui/SpacingDialog.h
+    include/ui/StandardView.h
+    include/ui/TransferFunctionEditorModel.h
+    include/ui/TransferFunctionPanel.h
+    include/ui/TransferFunctionWidget.h
+    include/ui/ViewProjection.h
+    include/ui/ViewportWidget.h
+    include/ui/ViewportWindow.h
+    include/ui/VolumeInfo.h
+    include/ui/VolumeLoadJob.h
+    src/CameraController.cpp
+    src/ColorButton.cpp
+    src/CpuRenderService.cpp
+    src/CropClipInteractor.cpp
+    src/CropClipPanel.cpp
+    src/DataInfoPanel.cpp
+    src/DemoScene.cpp
+    src/EventLoopLatencyProbe.cpp
+    src/ExportController.cpp
+    src/LightSphereMapping.cpp
+    src/LightSphereWidget.cpp
+    src/LightingPanel.cpp
+    src/MainWindow.cpp
+    src/MaterialPanel.cpp
+    src/MovieDialog.cpp
+    src/OpenController.cpp
+    src/OrientationMarker.cpp
+    src/ProjectController.cpp
+    src/RecentFiles.cpp
+    src/ScatteringPanel.cpp
+    src/SceneDocument.cpp
+    src/SceneFromVolume.cpp
+    src/ScreenshotDialog.cpp
+    src/SeriesChooserDialog.cpp
+    src/SpacingDialog.cpp
+    src/StandardView.cpp
+    src/TransferFunctionEditorModel.cpp
+    src/TransferFunctionPanel.cpp
+    src/TransferFunctionWidget.cpp
+    src/ViewProjection.cpp
+    src/ViewportWidget.cpp
+    src/ViewportWindow.cpp
+    src/VolumeLoadJob.cpp
+)
+set_target_properties(diaphane_ui PROPERTIES AUTOMOC ON)
+target_include_directories(diaphane_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(diaphane_ui
+    PUBLIC diaphane_core diaphane_io diaphane_render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+    PRIVATE Qt6::Concurrent diaphane_warnings)
+# Projects, screenshots and movies (File menu): core/Project.h, export/ and io/ through
+# diaphane_project_io.
+target_link_libraries(diaphane_ui PUBLIC diaphane_export diaphane_project_io)

@@ -1,0 +1,50 @@
+#pragma once
+// Crop box (per-axis world limits, mm, LPS) and one clipping plane (axial, coronal, sagittal or
+// facing the camera, with an offset from the volume centre and a side). Both can also be
+// dragged in the view when the handles are shown.
+
+#include <QWidget>
+#include <glm/glm.hpp>
+
+#include "core/Clipping.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+
+namespace diaphane::ui {
+
+class SceneDocument;
+
+class CropClipPanel : public QWidget {
+    Q_OBJECT
+public:
+    enum class PlaneOrientation { Axial, Coronal, Sagittal, FacingCamera };
+
+    explicit CropClipPanel(SceneDocument* document, QWidget* parent = nullptr);
+
+    QCheckBox* handlesBox() const { return handles_; }
+
+signals:
+    void handlesVisibleChanged(bool visible);
+
+private:
+    void refresh();
+    void edit(const QString& text, quint64 key, const Clipping& c);
+    Clipping planeFromControls() const;
+    void bounds(glm::dvec3& lo, glm::dvec3& hi) const;
+
+    SceneDocument* document_;
+    QGroupBox* crop_;
+    QDoubleSpinBox* min_[3];
+    QDoubleSpinBox* max_[3];
+    QGroupBox* plane_;
+    QComboBox* orientation_;
+    QDoubleSpinBox* offset_;
+    QCheckBox* flip_;
+    QCheckBox* handles_;
+    bool refreshing_ = false;
+};
+
+}  // namespace diaphane::ui

@@ -1,0 +1,85 @@
+#pragma once
+// The main window: wiring only. It builds the document, the viewport and the panels, puts the
+// panels in docks, and connects menus, shortcuts and the status bar; the work is in the
+// classes it wires (SceneDocument, ViewportWidget, the panels, OpenController).
+
+#include <QMainWindow>
+
+#include "ui/ViewportWidget.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+
+namespace diaphane::ui {
+
+class CropClipPanel;
+class DataInfoPanel;
+class LightingPanel;
+class MaterialPanel;
+class OpenController;
+class ScatteringPanel;
+class SceneDocument;
+class TransferFunctionEditorModel;
+class TransferFunctionPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    struct Options {
+        /// Auto, Never (--cpu) or Always (--gpu: also on a software rasteriser).
+        ViewportWidget::GpuPolicy gpuPolicy = ViewportWidget::GpuPolicy::Auto;
+        bool restoreLayout = true;  ///< restore window geometry and docks from QSettings
+        int demoSize = 128;         ///< voxels along the demo phantom's largest axis
+    };
+
+    explicit MainWindow(const Options& options, QWidget* parent = nullptr);
+    MainWindow() : MainWindow(Options{}) {}
+
+    SceneDocument* document() const { return document_; }
+    ViewportWidget* viewport() const { return viewport_; }
+    TransferFunctionEditorModel* editorModel() const { return editorModel_; }
+    TransferFunctionPanel* transferFunctionPanel() const { return tfPanel_; }
+    MaterialPanel* materialPanel() const { return materialPanel_; }
+    LightingPanel* lightingPanel() const { return lightingPanel_; }
+    ScatteringPanel* scatteringPanel() const { return scatteringPanel_; }
+    CropClipPanel* cropClipPanel() const { return cropClipPanel_; }
+    DataInfoPanel* dataInfoPanel() const { return dataInfoPanel_; }
+    OpenController* opener() const { return opener_; }
+    /// Status bar texts: which renderer draws, the last frame, the last template update.
+    QString rendererStatus() const;
+    QString frameStatus() const;
+    QString templateStatus() const;
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createDocks();
+    void createMenus();
+    void createStatusBar();
+    void rebuildRecentMenu();
+    void updateTitle();
+    void saveScreenshot();
+    void showMouseHelp();
+
+    SceneDocument* document_;
+    TransferFunctionEditorModel* editorModel_;
+    ViewportWidget* viewport_;
+    TransferFunctionPanel* tfPanel_;
+    MaterialPanel* materialPanel_;
+    LightingPanel* lightingPanel_;
+    ScatteringPanel* scatteringPanel_;
+    CropClipPanel* cropClipPanel_;
+    DataInfoPanel* dataInfoPanel_;
+    OpenController* opener_;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QLabel* rendererLabel_;
+    QLabel* frameLabel_;
+    QLabel* templateLabel_;
+};
+
+}  // namespace diaphane::ui

@@ -1,0 +1,81 @@
+#pragma once
+// Opening data, one path for the menus, recent files, drag and drop, the command line and
+// tests: scan the path (headers only), let the user choose a series when there are several,
+// load it on a worker thread behind a progress dialog with Cancel, and only then replace the
+// document's scene. A failure shows a dialog naming the file and the reason and leaves the
+// current scene as it was.
+
+#include <QMessageBox>
+#include <QObject>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QString>
+#include <glm/glm.hpp>
+#include <optional>
+
+#include "io/LoadRequest.h"
+#include "io/LoadedVolume.h"
+#include "ui/VolumeLoadJob.h"
+
+class QWidget;
+
+namespace diaphane::ui {
+
+class SceneDocument;
+
+class OpenController : public QObject {
+    Q_OBJECT
+public:
+    OpenController(SceneDocument* document, QWidget* dialogParent);
+    ~OpenController() override;
+
+    /// Opens a file or folder: DICOM (a chooser when several series), NRRD, MetaImage, NIfTI,
+    /// a slice stack. spacing/stack: for slice stacks (from the spacing dialog).
+    void openPath(const QString& path, io::VolumeFormat format = io::VolumeFormat::Auto,
+                  std::optional<glm::dvec3> spacing = std::nullopt,
+                  const io::SliceStackOptions& stack = {});
+    /// Classifies the current volume by a label map on its grid.
+    void openLabelVolume(const QString& path);
+
+    bool busy() const { return job_ != nullptr; }
+    /// The error dialog now on screen, or null.
+    QMessageBox* errorDialog() const { return error_; }
+    QProgressDialog* progressDialog() const { return progress_; }
+    /// The loaded volume the current scene came from (for label maps); empty for the demo.
+    const io::LoadedVolume& currentVolume() const { return current_; }
+
+public slots:
+    // The menu actions: ask for a path, then openPath / openLabelVolume.
+    void openDicomFolderDialog();
+    void openFileDialog();
+    void openSliceStackDialog();
+    void openLabelVolumeDialog();
+    /// The built-in demo (not a file: nothing can fail but memory).
+    void openDemo();
+
+signals:
+    void loaded(const QString& path);
+    void failed(const QString& path, const QString& message);
+    void busyChanged(bool busy);
+
+private:
+    void startScan(io::LoadRequest request);
+    void startLoad(io::LoadRequest request);
+    void finishLoad();
+    void run(VolumeLoadJob* job, const QString& what, void (OpenController::*done)());
+    void scanFinished();
+    void labelsFinished();
+    void showError(const QString& subject, const QString& reason);
+    void endJob();
+
+    SceneDocument* document_;
+    QWidget* parent_;
+    QPointer<VolumeLoadJob> job_;
+    QPointer<QProgressDialog> progress_;
+    QPointer<QMessageBox> error_;
+    io::LoadRequest request_;  // of the running scan/load
+    QString path_;
+    io::LoadedVolume current_;
+};
+
+}  // namespace diaphane::ui

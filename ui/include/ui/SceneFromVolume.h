@@ -1,0 +1,32 @@
+#pragma once
+// A loaded volume becomes a scene: the preset that suits it (core/Presets.h: CT, MR, colour or
+// generic scalar), one light, a camera framing it from the front, and what the data panel shows.
+// Label volumes become scenes classified by label, one material per label of the table.
+
+#include <memory>
+
+#include "core/RenderSettings.h"
+#include "core/Scene.h"
+#include "io/LabelTable.h"
+#include "io/LoadedVolume.h"
+#include "ui/VolumeInfo.h"
+
+namespace diaphane::ui {
+
+struct LoadedScene {
+    Scene scene;
+    RenderSettings settings;
+    VolumeInfo info;
+};
+
+/// `current`: the settings in use; the method carries over, crop and clipping do not.
+LoadedScene sceneFromVolume(const io::LoadedVolume& loaded, const QString& sourcePath,
+                            const RenderSettings& current);
+
+/// A label map on a volume's grid, with one material per label present (background 0 none),
+/// named and coloured from the table.
+LoadedScene sceneFromLabels(std::shared_ptr<const Volume> labels, const io::LabelTable& table,
+                            const VolumeInfo& base, const QString& labelPath,
+                            const RenderSettings& current);
+
+}  // namespace diaphane::ui

@@ -1,0 +1,24 @@
+#pragma once
+// What the data-information panel and the window title show about the loaded volume.
+
+#include <QString>
+#include <QStringList>
+
+namespace diaphane::ui {
+
+enum class DataKind { Scalar, Color, Labels };
+
+struct VolumeInfo {
+    QString title;       ///< one line for the window title ("head phantom (colour)", a file)
+    QString sourcePath;  ///< file or folder it came from; empty for built-in data
+    QString format;      ///< "DICOM", "NRRD", "built-in phantom", ...
+    QString modality;    ///< "CT", "MR", "" when unknown
+    QString patient;
+    QString study;
+    QString series;
+    QString units;  ///< of the scalar, "HU" for CT
+    DataKind kind = DataKind::Scalar;
+    QStringList warnings;  ///< what the loader had to say (downsampled, resampled, ...)
+};
+
+}  // namespace diaphane::ui

@@ -1,0 +1,82 @@
+#include "ui/DataInfoPanel.h"
+
+#include <QLabel>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include "ui/SceneDocument.h"
+
+namespace diaphane::ui {
+
+DataInfoPanel::DataInfoPanel(SceneDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+    label_ = new QLabel(this);
+    label_->setTextFormat(Qt::RichText);
+    label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    label_->setWordWrap(true);
+    label_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(label_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(scroll);
+    connect(document_, &SceneDocument::sceneReplaced, this, &DataInfoPanel::refresh);
+    refresh();
+}
+
+QString DataInfoPanel::text() const { return label_->text(); }
+
+void DataInfoPanel::refresh() {
+    if (!document_->hasVolume()) {
+        label_->setText(tr("No volume loaded."));
+        return;
+    }
+    const VolumeInfo& info = document_->info();
+    const Volume& v = *document_->scene().volume;
+    const glm::ivec3 d = v.dims();
+    const glm::dvec3 s = v.spacing();
+    const glm::dvec3 size = glm::dvec3(d) * s;
+    const glm::dvec2 range = v.valueRange();
+    QString rows;
+    auto row = [&rows](const QString& key, const QString& value) {
+        if (value.isEmpty()) return;
+        rows += QStringLiteral("<tr><td><b>%1</b>&nbsp;</td><td>%2</td></tr>")
+                    .arg(key.toHtmlEscaped(), value.toHtmlEscaped());
+    };
+    row(tr("Data"), info.title);
+    row(tr("Source"), info.sourcePath);
+    row(tr("Format"), info.format);
+    row(tr("Modality"), info.modality);
+    row(tr("Patient"), info.patient);
+    row(tr("Study"), info.study);
+    row(tr("Series"), info.series);
+    row(tr("Voxels"), QStringLiteral("%1 x %2 x %3").arg(d.x).arg(d.y).arg(d.z));
+    row(tr("Spacing"), QStringLiteral("%1 x %2 x %3 mm")
+                           .arg(s.x, 0, 'g', 4)
+                           .arg(s.y, 0, 'g', 4)
+                           .arg(s.z, 0, 'g', 4));
+    row(tr("Size"), QStringLiteral("%1 x %2 x %3 mm")
+                        .arg(size.x, 0, 'f', 1)
+                        .arg(size.y, 0, 'f', 1)
+                        .arg(size.z, 0, 'f', 1));
+    const std::string_view type = scalarTypeName(v.type());
+    row(tr("Type"), QString::fromUtf8(type.data(), int(type.size())));
+    row(tr("Values"), QStringLiteral("%1 to %2 %3")
+                          .arg(range.x, 0, 'g', 6)
+                          .arg(range.y, 0, 'g', 6)
+                          .arg(info.units));
+    row(tr("Memory"), QStringLiteral("%1 MiB").arg(double(v.byteCount()) / (1 << 20), 0, 'f', 1));
+    QString html = QStringLiteral("<table>%1</table>").arg(rows);
+    if (!info.warnings.isEmpty()) {
+        html += QStringLiteral("<p><b>%1</b></p><ul>").arg(tr("Loader notes"));
+        for (const QString& w : info.warnings) {
+            html += QStringLiteral("<li>%1</li>").arg(w.toHtmlEscaped());
+        }
+        html += QStringLiteral("</ul>");
+    }
+    label_->setText(html);
+}
+
+}  // namespace diaphane::ui

@@ -1,0 +1,318 @@
+#include "ui/MainWindow.h"
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoView>
+
+#include "ui/CropClipPanel.h"
+#include "ui/DataInfoPanel.h"
+#include "ui/DemoScene.h"
+#include "ui/LightingPanel.h"
+#include "ui/MaterialPanel.h"
+#include "ui/OpenController.h"
+#include "ui/RecentFiles.h"
+#include "ui/ScatteringPanel.h"
+#include "ui/SceneDocument.h"
+#include "ui/TransferFunctionEditorModel.h"
+#include "ui/TransferFunctionPanel.h"
+#include "ui/ViewportWidget.h"
+
+namespace diaphane::ui {
+namespace {
+
+QString methodLabel(Method m) {
+    const std::string_view n = methodName(m);
+    return QString::fromUtf8(n.data(), int(n.size()));
+}
+
+// A panel in a scroll area, so a short screen still reaches every control.
+QWidget* scrollable(QWidget* panel) {
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    return scroll;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(parent) {
+    setObjectName(QStringLiteral("MainWindow"));
+    document_ = new SceneDocument(this);
+    DemoScene demo = makeDemoScene(options.demoSize);
+    document_->replaceScene(std::move(demo.scene), demo.settings, demo.info);
+
+    editorModel_ = new TransferFunctionEditorModel(document_, this);
+    viewport_ = new ViewportWidget(document_, this);
+    viewport_->setGpuPolicy(options.gpuPolicy);
+    setCentralWidget(viewport_);
+    tfPanel_ = new TransferFunctionPanel(editorModel_);
+    materialPanel_ = new MaterialPanel(editorModel_);
+    lightingPanel_ = new LightingPanel(document_);
+    scatteringPanel_ = new ScatteringPanel(document_);
+    cropClipPanel_ = new CropClipPanel(document_);
+    dataInfoPanel_ = new DataInfoPanel(document_);
+    opener_ = new OpenController(document_, this);
+
+    createDocks();
+    createMenus();
+    createStatusBar();
+    setAcceptDrops(true);
+
+    connect(cropClipPanel_, &CropClipPanel::handlesVisibleChanged, viewport_,
+            &ViewportWidget::setCropClipHandlesVisible);
+    connect(tfPanel_, &TransferFunctionPanel::labelVolumeRequested, opener_,
+            &OpenController::openLabelVolumeDialog);
+    connect(opener_, &OpenController::loaded, this, [this] {
+        rebuildRecentMenu();
+        updateTitle();
+    });
+    connect(document_, &SceneDocument::sceneReplaced, this, &MainWindow::updateTitle);
+    connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    updateTitle();
+
+    resize(1280, 860);
+    if (options.restoreLayout) {
+        QSettings settings;
+        restoreGeometry(settings.value("window/geometry").toByteArray());
+        restoreState(settings.value("window/state").toByteArray());
+    }
+}
+
+void MainWindow::createDocks() {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                       Qt::DockWidgetArea a) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(a, d);
+        return d;
+    };
+    auto* tf = dock(tr("Transfer function"), QStringLiteral("dock.transferFunction"), tfPanel_,
+                    Qt::BottomDockWidgetArea);
+    auto* materials = dock(tr("Materials"), QStringLiteral("dock.materials"),
+                           scrollable(materialPanel_), Qt::RightDockWidgetArea);
+    auto* scattering = dock(tr("Scattering"), QStringLiteral("dock.scattering"),
+                            scrollable(scatteringPanel_), Qt::RightDockWidgetArea);
+    auto* lighting = dock(tr("Lighting"), QStringLiteral("dock.lighting"),
+                          scrollable(lightingPanel_), Qt::RightDockWidgetArea);
+    auto* crop = dock(tr("Crop and clip"), QStringLiteral("dock.cropClip"),
+                      scrollable(cropClipPanel_), Qt::RightDockWidgetArea);
+    auto* info =
+        dock(tr("Data"), QStringLiteral("dock.data"), dataInfoPanel_, Qt::LeftDockWidgetArea);
+    auto* history = dock(tr("History"), QStringLiteral("dock.history"),
+                         new QUndoView(document_->undoStack()), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(materials, scattering);
+    tabifyDockWidget(scattering, lighting);
+    tabifyDockWidget(lighting, crop);
+    materials->raise();
+    tabifyDockWidget(info, history);
+    info->raise();
+    resizeDocks({tf}, {250}, Qt::Vertical);
+    resizeDocks({materials, info}, {330, 240}, Qt::Horizontal);
+    connect(tfPanel_, &TransferFunctionPanel::materialActivated, this, [this, materials](int i) {
+        editorModel_->selectMaterial(i);
+        materials->raise();
+    });
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* openDicom = file->addAction(tr("Open &DICOM Folder..."), opener_,
+                                         &OpenController::openDicomFolderDialog);
+    openDicom->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
+    QAction* openFile =
+        file->addAction(tr("&Open File..."), opener_, &OpenController::openFileDialog);
+    openFile->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &Colour Slice Stack..."), opener_,
+                    &OpenController::openSliceStackDialog);
+    file->addAction(tr("Open &Label Volume..."), opener_, &OpenController::openLabelVolumeDialog);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    rebuildRecentMenu();
+    file->addSeparator();
+    file->addAction(tr("Show the &Demo"), opener_, &OpenController::openDemo);
+    QAction* shot = file->addAction(tr("Save &Screenshot..."), this, &MainWindow::saveScreenshot);
+    shot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    int key = 1;
+    for (StandardView v : kStandardViews) {
+        QAction* a = viewMenu_->addAction(standardViewName(v), viewport_,
+                                          [this, v] { viewport_->showStandardView(v); });
+        a->setShortcut(QKeySequence(tr("Ctrl+%1").arg(key++)));
+    }
+    QAction* reset = viewMenu_->addAction(tr("&Reset View"), viewport_, &ViewportWidget::resetView);
+    reset->setShortcut(QKeySequence(tr("Ctrl+0")));
+    QAction* handles = viewMenu_->addAction(tr("Crop and Clip &Handles"));
+    handles->setCheckable(true);
+    handles->setShortcut(QKeySequence(tr("Ctrl+H")));
+    connect(handles, &QAction::toggled, cropClipPanel_->handlesBox(), &QAbstractButton::setChecked);
+    connect(cropClipPanel_, &CropClipPanel::handlesVisibleChanged, handles, &QAction::setChecked);
+    viewMenu_->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
+
+    QMenu* renderMenu = menuBar()->addMenu(tr("&Render"));
+    auto* methods = new QActionGroup(this);
+    int methodKey = 1;
+    for (Method m : {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates,
+                     Method::TemplatesCached, Method::PathTrace}) {
+        QAction* a = renderMenu->addAction(methodLabel(m));
+        a->setCheckable(true);
+        a->setShortcut(QKeySequence(tr("Alt+%1").arg(methodKey++)));
+        methods->addAction(a);
+        connect(a, &QAction::triggered, this, [this, m, a] {
+            RenderSettings s = document_->renderSettings();
+            s.method = m;
+            document_->setRenderSettings(s, tr("Method %1").arg(a->text()));
+        });
+        auto sync = [this, m, a] { a->setChecked(document_->renderSettings().method == m); };
+        connect(document_, &SceneDocument::renderSettingsChanged, a, sync);
+        sync();
+    }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Mouse and Keys"), this, &MainWindow::showMouseHelp);
+    help->addAction(tr("&About Diaphane"), this, [this] {
+        QMessageBox::about(this, tr("About Diaphane"),
+                           tr("<b>Diaphane %1</b><p>Volume rendering of CT, MR and colour "
+                              "cryosection data with light scattering by scatterer "
+                              "templates.</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::createStatusBar() {
+    rendererLabel_ = new QLabel(this);
+    frameLabel_ = new QLabel(this);
+    templateLabel_ = new QLabel(this);
+    statusBar()->addWidget(rendererLabel_, 1);
+    statusBar()->addPermanentWidget(templateLabel_);
+    statusBar()->addPermanentWidget(frameLabel_);
+    rendererLabel_->setText(viewport_->rendererDescription());
+    connect(viewport_, &ViewportWidget::rendererChanged, rendererLabel_, &QLabel::setText);
+    connect(viewport_, &ViewportWidget::frameShown, this, [this](const RenderedFrame& f) {
+        if (!f.error.isEmpty()) {
+            frameLabel_->setText(tr("Frame failed: %1").arg(f.error));
+            return;
+        }
+        const QString quality = f.preview ? tr("preview")
+                                : f.samplesPerPixel > 0
+                                    ? tr("%1 samples/pixel%2")
+                                          .arg(f.samplesPerPixel)
+                                          .arg(f.refining ? tr(", refining") : QString())
+                                    : tr("full quality");
+        frameLabel_->setText(tr("%1: %2 ms, %3 x %4, %5")
+                                 .arg(methodLabel(f.method))
+                                 .arg(f.renderMs, 0, 'f', 0)
+                                 .arg(f.size.width())
+                                 .arg(f.size.height())
+                                 .arg(quality));
+    });
+    connect(viewport_, &ViewportWidget::templatesUpdated, this,
+            [this](const TemplateLibrary::UpdateStats& s, double ms) {
+                scatteringPanel_->showTemplateUpdate(s, ms);
+                templateLabel_->setText(tr("Templates: %1 regenerated (%2 ms), %3 reused")
+                                            .arg(s.regenerated.size())
+                                            .arg(s.milliseconds, 0, 'f', 0)
+                                            .arg(s.reused.size()));
+            });
+}
+
+QString MainWindow::rendererStatus() const { return rendererLabel_->text(); }
+QString MainWindow::frameStatus() const { return frameLabel_->text(); }
+QString MainWindow::templateStatus() const { return templateLabel_->text(); }
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList entries = RecentFiles::entries();
+    for (const QString& path : entries) {
+        recentMenu_->addAction(path, opener_, [this, path] { opener_->openPath(path); });
+    }
+    if (entries.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear"), this, [this] {
+        RecentFiles::clear();
+        rebuildRecentMenu();
+    });
+}
+
+void MainWindow::updateTitle() {
+    const QString title = document_->info().title;
+    setWindowTitle(title.isEmpty() ? tr("Diaphane") : tr("%1 - Diaphane").arg(title));
+}
+
+void MainWindow::saveScreenshot() {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Save screenshot"),
+                                                      RecentFiles::lastFolder(), tr("PNG (*.png)"));
+    if (file.isEmpty()) return;
+    if (!viewport_->grabFramebuffer().save(file, "PNG")) {
+        QMessageBox::warning(this, tr("Screenshot"), tr("Could not write %1.").arg(file));
+    }
+}
+
+void MainWindow::showMouseHelp() {
+    QMessageBox::information(
+        this, tr("Mouse and keys"),
+        tr("<table>"
+           "<tr><td><b>Left drag</b></td><td>orbit</td></tr>"
+           "<tr><td><b>Shift+left or middle drag</b></td><td>pan</td></tr>"
+           "<tr><td><b>Right drag, wheel</b></td><td>zoom</td></tr>"
+           "<tr><td><b>Ctrl+left drag</b></td><td>light direction (Alt: from behind)</td></tr>"
+           "<tr><td><b>Ctrl+1 ... Ctrl+6</b></td><td>anterior, posterior, left, right, superior, "
+           "inferior</td></tr>"
+           "<tr><td><b>Ctrl+0</b></td><td>reset the view</td></tr>"
+           "<tr><td><b>Ctrl+H</b></td><td>crop and clip handles in the view</td></tr>"
+           "<tr><td><b>Alt+1 ... Alt+6</b></td><td>unlit, phong, shadow, templates, "
+           "templates-cached, pathtrace</td></tr>"
+           "<tr><td><b>Ctrl+Z, Ctrl+Shift+Z</b></td><td>undo, redo</td></tr>"
+           "</table><p>Transfer function: click the curve to add a point, drag to move it, "
+           "right-click to remove it; drag material bands and their edges.</p>"));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const auto urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.front().isLocalFile()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const auto urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+    event->acceptProposedAction();
+    opener_->openPath(urls.front().toLocalFile());
+}
+
+}  // namespace diaphane::ui

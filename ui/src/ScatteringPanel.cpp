@@ -1,0 +1,219 @@
+#include "ui/ScatteringPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QSpinBox>
+#include <QStringList>
+#include <QVBoxLayout>
+
+#include "ui/SceneDocument.h"
+
+namespace diaphane::ui {
+namespace {
+
+// The methods the application offers, in the order of METHOD.md.
+const Method kMethods[] = {Method::Unlit,     Method::Phong,           Method::Shadow,
+                           Method::Templates, Method::TemplatesCached, Method::PathTrace};
+
+QString methodText(Method m) {
+    switch (m) {
+        case Method::Unlit:
+            return QObject::tr("Unlit (emission only)");
+        case Method::Phong:
+            return QObject::tr("Phong (gradient shading)");
+        case Method::Shadow:
+            return QObject::tr("Shadow (single scattering)");
+        case Method::Templates:
+            return QObject::tr("Scatterer templates");
+        case Method::TemplatesCached:
+            return QObject::tr("Templates, cached light volume");
+        case Method::PathTrace:
+            return QObject::tr("Path tracing (progressive reference)");
+        default:
+            return QString::fromUtf8(methodName(m).data(), int(methodName(m).size()));
+    }
+}
+
+// Undo-merge keys, one per control, far above SceneDocument's gesture serials.
+constexpr quint64 kKeyBase = 1ull << 50;
+
+}  // namespace
+
+ScatteringPanel::ScatteringPanel(SceneDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+    method_ = new QComboBox(this);
+    for (Method m : kMethods) method_->addItem(methodText(m), int(m));
+    step_ = new QDoubleSpinBox(this);
+    step_->setRange(0.05, 4.0);
+    step_->setSingleStep(0.05);
+    step_->setToolTip(tr("Ray step as a fraction of the smallest voxel spacing"));
+    jitter_ = new QCheckBox(tr("Jitter ray starts"), this);
+
+    perSample_ = new QSpinBox(this);
+    perSample_->setRange(1, 8);
+    perSample_->setToolTip(tr("Templates blended per sample"));
+    thinPart_ = new QDoubleSpinBox(this);
+    thinPart_->setRange(1.0, 16.0);
+    thinPart_->setSingleStep(0.5);
+    thinPart_->setToolTip(
+        tr("How far (times each photon's distance) the thin-part test looks "
+           "for occluders; 1 turns it off"));
+    earlyPhoton_ = new QDoubleSpinBox(this);
+    earlyPhoton_->setRange(0.0, 0.5);
+    earlyPhoton_->setDecimals(3);
+    earlyPhoton_->setSingleStep(0.005);
+    earlyPhoton_->setToolTip(tr("Stop reading photons below this energy x ray transmittance"));
+    packed_ = new QCheckBox(tr("32-bit packed photons"), this);
+    boundaries_ = new QCheckBox(tr("Material boundary correction"), this);
+
+    count_ = new QSpinBox(this);
+    count_->setRange(1, 32);
+    count_->setToolTip(tr("Templates per material"));
+    initialLights_ = new QSpinBox(this);
+    initialLights_->setRange(1, 16);
+    threshold_ = new QDoubleSpinBox(this);
+    threshold_->setRange(0.0001, 0.2);
+    threshold_->setDecimals(4);
+    threshold_->setSingleStep(0.001);
+    threshold_->setToolTip(tr("Photon energy below which generation stops (all materials)"));
+    templateStatus_ = new QLabel(this);
+    templateStatus_->setWordWrap(true);
+
+    auto* top = new QFormLayout;
+    top->addRow(tr("Method"), method_);
+    top->addRow(tr("Step"), step_);
+    top->addRow(QString(), jitter_);
+    auto* estimator = new QGroupBox(tr("Template estimate"), this);
+    auto* ef = new QFormLayout(estimator);
+    ef->addRow(tr("Templates per sample"), perSample_);
+    ef->addRow(tr("Thin-part reach"), thinPart_);
+    ef->addRow(tr("Early photon threshold"), earlyPhoton_);
+    ef->addRow(QString(), packed_);
+    ef->addRow(QString(), boundaries_);
+    auto* generation = new QGroupBox(tr("Template generation (all materials)"), this);
+    auto* gf = new QFormLayout(generation);
+    gf->addRow(tr("Templates per material"), count_);
+    gf->addRow(tr("Initial lights"), initialLights_);
+    gf->addRow(tr("Energy threshold"), threshold_);
+    gf->addRow(templateStatus_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addWidget(estimator);
+    layout->addWidget(generation);
+    layout->addStretch(1);
+
+    connect(method_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        if (refreshing_ || i < 0) return;
+        const Method m = Method(method_->itemData(i).toInt());
+        editSettings(tr("Method %1").arg(methodText(m)), 0,
+                     [m](RenderSettings& s) { s.method = m; });
+    });
+    connect(step_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        editSettings(tr("Change ray step"), kKeyBase + 1,
+                     [v](RenderSettings& s) { s.stepFactor = v; });
+    });
+    connect(jitter_, &QCheckBox::toggled, this, [this](bool on) {
+        editSettings(tr("Toggle jitter"), 0, [on](RenderSettings& s) { s.jitter = on; });
+    });
+    connect(perSample_, &QSpinBox::valueChanged, this, [this](int v) {
+        editSettings(tr("Change templates per sample"), kKeyBase + 2,
+                     [v](RenderSettings& s) { s.templatesPerSample = v; });
+    });
+    connect(thinPart_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        editSettings(tr("Change thin-part reach"), kKeyBase + 3,
+                     [v](RenderSettings& s) { s.thinPartMultiple = float(v); });
+    });
+    connect(earlyPhoton_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        editSettings(tr("Change early photon threshold"), kKeyBase + 4,
+                     [v](RenderSettings& s) { s.earlyPhotonThreshold = float(v); });
+    });
+    connect(packed_, &QCheckBox::toggled, this, [this](bool on) {
+        editSettings(tr("Toggle packed photons"), 0,
+                     [on](RenderSettings& s) { s.packedTemplates = on; });
+    });
+    connect(boundaries_, &QCheckBox::toggled, this, [this](bool on) {
+        editSettings(tr("Toggle boundary correction"), 0,
+                     [on](RenderSettings& s) { s.templateBoundaries = on; });
+    });
+    connect(count_, &QSpinBox::valueChanged, this, [this](int v) {
+        editAllMaterials(tr("Change templates per material"), kKeyBase + 5,
+                         [v](Material& m) { m.templates.count = v; });
+    });
+    connect(initialLights_, &QSpinBox::valueChanged, this, [this](int v) {
+        editAllMaterials(tr("Change initial lights"), kKeyBase + 6,
+                         [v](Material& m) { m.templates.initialLights = v; });
+    });
+    connect(threshold_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        editAllMaterials(tr("Change generation threshold"), kKeyBase + 7,
+                         [v](Material& m) { m.templates.threshold = float(v); });
+    });
+    connect(document_, &SceneDocument::renderSettingsChanged, this, &ScatteringPanel::refresh);
+    connect(document_, &SceneDocument::classificationChanged, this, &ScatteringPanel::refresh);
+    refresh();
+}
+
+void ScatteringPanel::editSettings(const QString& text, quint64 key,
+                                   const std::function<void(RenderSettings&)>& f) {
+    if (refreshing_) return;
+    RenderSettings s = document_->renderSettings();
+    f(s);
+    document_->setRenderSettings(s, text, key);
+}
+
+void ScatteringPanel::editAllMaterials(const QString& text, quint64 key,
+                                       const std::function<void(Material&)>& f) {
+    if (refreshing_) return;
+    std::vector<Material> mats = document_->scene().materials;
+    for (Material& m : mats) f(m);
+    document_->setMaterials(mats, text, key);
+}
+
+void ScatteringPanel::refresh() {
+    refreshing_ = true;
+    const RenderSettings& s = document_->renderSettings();
+    const int index = method_->findData(int(s.method));
+    method_->setCurrentIndex(index);
+    step_->setValue(s.stepFactor);
+    jitter_->setChecked(s.jitter);
+    perSample_->setValue(s.templatesPerSample);
+    thinPart_->setValue(s.thinPartMultiple);
+    earlyPhoton_->setValue(s.earlyPhotonThreshold);
+    packed_->setChecked(s.packedTemplates);
+    boundaries_->setChecked(s.templateBoundaries);
+    const auto& mats = document_->scene().materials;
+    const TemplateSettings t = mats.empty() ? TemplateSettings{} : mats.front().templates;
+    count_->setValue(t.count);
+    initialLights_->setValue(t.initialLights);
+    threshold_->setValue(t.threshold);
+    const bool templates = s.method == Method::Templates || s.method == Method::TemplatesCached;
+    for (QWidget* w : std::initializer_list<QWidget*>{perSample_, thinPart_, earlyPhoton_, packed_,
+                                                      boundaries_}) {
+        w->setEnabled(templates);
+    }
+    refreshing_ = false;
+}
+
+void ScatteringPanel::showTemplateUpdate(const TemplateLibrary::UpdateStats& stats, double ms) {
+    const auto& mats = document_->scene().materials;
+    QStringList names;
+    for (int i : stats.regenerated) {
+        names << (i < int(mats.size()) && !mats[std::size_t(i)].name.empty()
+                      ? QString::fromStdString(mats[std::size_t(i)].name)
+                      : tr("material %1").arg(i + 1));
+    }
+    templateStatus_->setText(
+        names.isEmpty() ? tr("Templates: none regenerated, %1 reused, %2 not needed")
+                              .arg(stats.reused.size())
+                              .arg(stats.skipped.size())
+                        : tr("Templates: regenerated %1 in %2 ms (on the render thread), %3 reused")
+                              .arg(names.join(QStringLiteral(", ")))
+                              .arg(stats.milliseconds, 0, 'f', 0)
+                              .arg(stats.reused.size()));
+    Q_UNUSED(ms);
+}
+
+}  // namespace diaphane::ui

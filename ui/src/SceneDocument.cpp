@@ -1,0 +1,131 @@
+#include "ui/SceneDocument.h"
+
+#include <utility>
+
+#include "ui/ChangeValue.h"
+
+namespace diaphane::ui {
+
+SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {
+    // A dark blue-grey behind the volume: black hides dark tissue edges, white washes out.
+    tone_.background = glm::vec3(0.018f, 0.022f, 0.03f);
+}
+
+void SceneDocument::replaceScene(Scene scene, const RenderSettings& settings, VolumeInfo info) {
+    scene_ = std::move(scene);
+    settings_ = settings;
+    info_ = std::move(info);
+    histogram_ = Histogram{};
+    scalarRange_ = {0.0, 1.0};
+    if (hasVolume()) {
+        scalarRange_ = scene_.volume->valueRange();
+        if (!(scalarRange_.y > scalarRange_.x)) scalarRange_.y = scalarRange_.x + 1.0;
+        histogram_ = scene_.volume->histogram(kHistogramBins, scalarRange_.x, scalarRange_.y);
+    }
+    undo_.clear();
+    ++volumeSerial_;
+    ++classificationSerial_;
+    ++lightingSerial_;
+    emit sceneReplaced();
+    emit classificationChanged();
+    emit lightingChanged();
+    emit renderSettingsChanged();
+    emit cameraChanged();
+}
+
+void SceneDocument::setTransferFunction(const TransferFunction& tf, const QString& text,
+                                        quint64 mergeSerial) {
+    if (tf == scene_.transferFunction) return;
+    undo_.push(new ChangeValue<TransferFunction>(
+        text, [this](const TransferFunction& v) { applyTransferFunction(v); },
+        scene_.transferFunction, tf, kMergeTransferFunction, mergeSerial));
+}
+
+void SceneDocument::setMaterials(const std::vector<Material>& materials, const QString& text,
+                                 quint64 mergeSerial) {
+    if (materials == scene_.materials) return;
+    undo_.push(new ChangeValue<std::vector<Material>>(
+        text, [this](const std::vector<Material>& v) { applyMaterials(v); }, scene_.materials,
+        materials, kMergeMaterials, mergeSerial));
+}
+
+void SceneDocument::setMaterial(int index, const Material& material, const QString& text,
+                                quint64 mergeSerial) {
+    if (index < 0 || index >= int(scene_.materials.size())) return;
+    std::vector<Material> next = scene_.materials;
+    next[std::size_t(index)] = material;
+    setMaterials(next, text, mergeSerial);
+}
+
+void SceneDocument::setClassification(const TransferFunction& tf,
+                                      const std::vector<Material>& materials, const QString& text) {
+    if (tf == scene_.transferFunction && materials == scene_.materials) return;
+    undo_.beginMacro(text);
+    setTransferFunction(tf, text);
+    setMaterials(materials, text);
+    undo_.endMacro();
+}
+
+void SceneDocument::setLighting(const Lighting& lighting, const QString& text,
+                                quint64 mergeSerial) {
+    if (lighting == scene_.lighting) return;
+    undo_.push(new ChangeValue<Lighting>(
+        text, [this](const Lighting& v) { applyLighting(v); }, scene_.lighting, lighting,
+        kMergeLighting, mergeSerial));
+}
+
+void SceneDocument::setRenderSettings(const RenderSettings& settings, const QString& text,
+                                      quint64 mergeSerial) {
+    undo_.push(new ChangeValue<RenderSettings>(
+        text, [this](const RenderSettings& v) { applyRenderSettings(v); }, settings_, settings,
+        kMergeRenderSettings, mergeSerial));
+}
+
+void SceneDocument::setClipping(const Clipping& clipping, const QString& text,
+                                quint64 mergeSerial) {
+    if (clipping == settings_.clipping) return;
+    RenderSettings next = settings_;
+    next.clipping = clipping;
+    setRenderSettings(next, text, mergeSerial);
+}
+
+void SceneDocument::setCamera(const Camera& camera) {
+    if (camera == scene_.camera) return;
+    scene_.camera = camera;
+    emit cameraChanged();
+}
+
+quint64 SceneDocument::beginGesture() {
+    if (gestures_++ == 0) emit interactionChanged(true);
+    return nextGesture_++;
+}
+
+void SceneDocument::endGesture() {
+    if (gestures_ == 0) return;
+    if (--gestures_ == 0) emit interactionChanged(false);
+}
+
+void SceneDocument::applyTransferFunction(const TransferFunction& tf) {
+    scene_.transferFunction = tf;
+    ++classificationSerial_;
+    emit classificationChanged();
+}
+
+void SceneDocument::applyMaterials(const std::vector<Material>& materials) {
+    scene_.materials = materials;
+    ++classificationSerial_;
+    emit classificationChanged();
+}
+
+void SceneDocument::applyLighting(const Lighting& lighting) {
+    scene_.lighting = lighting;
+    ++lightingSerial_;
+    emit lightingChanged();
+}
+
+void SceneDocument::applyRenderSettings(const RenderSettings& settings) {
+    settings_ = settings;
+    emit renderSettingsChanged();
+}
+
+}  // namespace diaphane::ui

@@ -1,0 +1,100 @@
+#include "ui/SceneFromVolume.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <algorithm>
+
+#include "core/Presets.h"
+#include "io/LabelVolume.h"
+#include "io/VolumeFormat.h"
+
+namespace diaphane::ui {
+namespace {
+
+constexpr double kSlabRatio = 0.35;
+constexpr double kSlabElevationDeg = 40.0;
+
+QString tr(const char* text) { return QCoreApplication::translate("SceneFromVolume", text); }
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+void frameAndLight(Scene& scene) {
+    scene.lighting.lights = {defaultLight()};
+    scene.lighting.ambient = glm::vec3(0.1f);
+    glm::dvec3 lo, hi;
+    scene.worldBounds(lo, hi);
+    scene.camera = Camera{};
+    // A thin axial slab (a few centimetres of chest) is a sliver seen from the front: look at it
+    // from the front and above, so its top slice and its depth both show.
+    const glm::dvec3 e = hi - lo;
+    if (e.z < kSlabRatio * std::min(e.x, e.y)) scene.camera.elevationDeg = kSlabElevationDeg;
+    scene.camera.frame(lo, hi);
+}
+
+RenderSettings carryOver(const RenderSettings& current) {
+    RenderSettings s = current;
+    s.clipping = Clipping{};
+    return s;
+}
+
+}  // namespace
+
+LoadedScene sceneFromVolume(const io::LoadedVolume& loaded, const QString& sourcePath,
+                            const RenderSettings& current) {
+    LoadedScene out;
+    const io::VolumeMetadata& md = loaded.metadata;
+    out.scene.volume = loaded.volume;
+    const std::string preset = choosePreset(*loaded.volume, md.modality);
+    out.scene.materials = presetMaterials(preset, *loaded.volume);
+    if (loaded.labels && !loaded.labelTable.empty()) {
+        // A slice stack with a segmentation: offered through "materials from label volume".
+        out.info.warnings << tr(
+            "A segmentation came with the slices; use Materials from label "
+            "volume to classify by it.");
+    }
+    frameAndLight(out.scene);
+    out.settings = carryOver(current);
+
+    VolumeInfo& info = out.info;
+    const QFileInfo file(sourcePath);
+    info.sourcePath = file.absoluteFilePath();
+    info.title = file.fileName().isEmpty() ? sourcePath : file.fileName();
+    if (!md.seriesDescription.empty())
+        info.title += QStringLiteral(" - ") + q(md.seriesDescription);
+    const std::string_view format = io::formatName(md.format);
+    info.format = QString::fromUtf8(format.data(), int(format.size()));
+    info.modality = q(md.modality);
+    info.patient = q(md.patientName);
+    if (!md.patientId.empty()) info.patient += QStringLiteral(" (%1)").arg(q(md.patientId));
+    info.study = q(md.studyDescription);
+    info.series = q(md.seriesDescription);
+    info.units = q(md.units);
+    info.kind = loaded.volume->isColor() ? DataKind::Color : DataKind::Scalar;
+    for (const std::string& w : md.warnings) info.warnings << q(w);
+    return out;
+}
+
+LoadedScene sceneFromLabels(std::shared_ptr<const Volume> labels, const io::LabelTable& table,
+                            const VolumeInfo& base, const QString& labelPath,
+                            const RenderSettings& current) {
+    LoadedScene out;
+    const std::vector<int> present = io::presentLabels(*labels);
+    const io::LabelTable names = table.empty() ? io::LabelTable::numbered(present) : table;
+    out.scene.volume = std::move(labels);
+    out.scene.materials = names.materials(present);
+    for (Material& m : out.scene.materials) m.opacity = 0.4f;
+    frameAndLight(out.scene);
+    out.settings = carryOver(current);
+    out.info = base;
+    out.info.kind = DataKind::Labels;
+    out.info.title = tr("Labels %1 on %2").arg(QFileInfo(labelPath).fileName(), base.title);
+    out.info.units = tr("label");
+    out.info.warnings.prepend(
+        tr("Classified by the label volume %1: one material per label (%2 labels); the colours "
+           "are the label table's, not the data's.")
+            .arg(labelPath)
+            .arg(out.scene.materials.size()));
+    return out;
+}
+
+}  // namespace diaphane::ui

@@ -1,0 +1,119 @@
+#include "ui/TransferFunctionPanel.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <exception>
+
+#include "core/Presets.h"
+#include "ui/SceneDocument.h"
+#include "ui/TransferFunctionEditorModel.h"
+#include "ui/TransferFunctionWidget.h"
+
+namespace diaphane::ui {
+namespace {
+
+QString presetTitle(const std::string& name) {
+    if (name == "ct-bone") return QObject::tr("CT: bone, soft tissue, fat");
+    if (name == "ct-skin") return QObject::tr("CT: skin and bone");
+    if (name == "ct-lung") return QObject::tr("CT: lungs and airways");
+    if (name == "mr") return QObject::tr("MR: tissue");
+    if (name == "color") return QObject::tr("Colour: all tissue");
+    if (name == "scalar") return QObject::tr("Other scalar: foreground");
+    return QString::fromStdString(name);
+}
+
+}  // namespace
+
+TransferFunctionPanel::TransferFunctionPanel(TransferFunctionEditorModel* model, QWidget* parent)
+    : QWidget(parent), model_(model) {
+    canvas_ = new TransferFunctionWidget(model_, this);
+    presets_ = new QComboBox(this);
+    for (const std::string& name : presetNames()) {
+        presets_->addItem(presetTitle(name), QString::fromStdString(name));
+    }
+    auto* apply = new QPushButton(tr("Apply preset"), this);
+    auto* fullRange = new QPushButton(tr("Full range"), this);
+    fullRange->setToolTip(tr("Show the whole scalar range (the wheel zooms)"));
+    auto* resetCurve = new QPushButton(tr("Flat curve"), this);
+    resetCurve->setToolTip(tr("Remove all opacity points and colour stops"));
+    readout_ = new QLabel(this);
+    readout_->setMinimumWidth(160);
+    luminanceCount_ = new QSpinBox(this);
+    luminanceCount_->setRange(1, 8);
+    luminanceCount_->setValue(3);
+    luminanceCount_->setPrefix(tr("into "));
+    luminance_ = new QPushButton(tr("Materials from luminance"), this);
+    luminance_->setToolTip(
+        tr("Colour data: split the tissue luminance into ranges of equal "
+           "voxel counts, one material each"));
+    labels_ = new QPushButton(tr("Materials from label volume..."), this);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Preset"), this));
+    top->addWidget(presets_);
+    top->addWidget(apply);
+    top->addSpacing(12);
+    top->addWidget(fullRange);
+    top->addWidget(resetCurve);
+    top->addStretch(1);
+    top->addWidget(readout_);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(luminance_);
+    bottom->addWidget(luminanceCount_);
+    bottom->addWidget(labels_);
+    bottom->addStretch(1);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(top);
+    layout->addWidget(canvas_, 1);
+    layout->addLayout(bottom);
+
+    connect(apply, &QPushButton::clicked, this,
+            [this] { applyPreset(presets_->currentData().toString()); });
+    connect(fullRange, &QPushButton::clicked, this, [this] {
+        model_->setScalarWindow(model_->document()->scalarRange());
+        canvas_->update();
+    });
+    connect(resetCurve, &QPushButton::clicked, this, [this] {
+        model_->document()->setTransferFunction(TransferFunction{}, tr("Flat curve"));
+    });
+    connect(luminance_, &QPushButton::clicked, this,
+            [this] { model_->materialsFromLuminanceRanges(luminanceCount_->value()); });
+    connect(labels_, &QPushButton::clicked, this, &TransferFunctionPanel::labelVolumeRequested);
+    connect(canvas_, &TransferFunctionWidget::hoverText, readout_, &QLabel::setText);
+    connect(canvas_, &TransferFunctionWidget::materialActivated, this,
+            &TransferFunctionPanel::materialActivated);
+    connect(model_->document(), &SceneDocument::sceneReplaced, this,
+            &TransferFunctionPanel::refresh);
+    refresh();
+}
+
+void TransferFunctionPanel::applyPreset(const QString& name) {
+    const SceneDocument* doc = model_->document();
+    if (!doc->hasVolume()) return;
+    try {
+        model_->applyPreset(presetMaterials(name.toStdString(), *doc->scene().volume),
+                            presetTitle(name.toStdString()));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Preset"), QString::fromUtf8(e.what()));
+    }
+}
+
+void TransferFunctionPanel::refresh() {
+    const SceneDocument* doc = model_->document();
+    const bool color = doc->hasVolume() && doc->scene().volume->isColor();
+    luminance_->setEnabled(color);
+    luminanceCount_->setEnabled(color);
+    if (doc->hasVolume()) {
+        const std::string chosen =
+            choosePreset(*doc->scene().volume, doc->info().modality.toStdString());
+        presets_->setCurrentIndex(presets_->findData(QString::fromStdString(chosen)));
+    }
+}
+
+}  // namespace diaphane::ui

@@ -1,0 +1,578 @@
+#include "ui/ViewportWidget.h"
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+#include <QOpenGLPaintDevice>
+#include <QPainter>
+#include <QPainterPath>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "core/Error.h"
+#include "render/GpuError.h"
+#include "render/GpuRayCaster.h"
+#include "ui/CameraController.h"
+#include "ui/CpuRenderService.h"
+#include "ui/LightSphereMapping.h"
+#include "ui/OrientationMarker.h"
+#include "ui/SceneDocument.h"
+#include "ui/ViewProjection.h"
+#include "ui/ViewportWindow.h"
+
+namespace diaphane::ui {
+namespace {
+
+QColor displayColor(glm::vec3 linear) {
+    return QColor::fromRgbF(srgbEncode(linear.r), srgbEncode(linear.g), srgbEncode(linear.b));
+}
+
+}  // namespace
+
+ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
+    : QWidget(parent),
+      document_(document),
+      surface_(new ViewportWindow(this)),
+      cpu_(std::make_unique<CpuRenderService>()) {
+    setMinimumSize(160, 120);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    container_ = QWidget::createWindowContainer(surface_, this);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(container_);
+    container_->hide();  // shown while the GPU renders
+    settleTimer_.setSingleShot(true);
+    settleTimer_.setInterval(kSettleMs);
+    connect(&settleTimer_, &QTimer::timeout, this, &ViewportWidget::refine);
+    connect(cpu_.get(), &CpuRenderService::frameReady, this, &ViewportWidget::cpuFrameReady);
+    for (auto signal : {&SceneDocument::sceneReplaced, &SceneDocument::classificationChanged,
+                        &SceneDocument::lightingChanged, &SceneDocument::renderSettingsChanged,
+                        &SceneDocument::cameraChanged}) {
+        connect(document_, signal, this, &ViewportWidget::sceneChanged);
+    }
+    connect(document_, &SceneDocument::interactionChanged, this, [this](bool on) {
+        if (!on) refine();
+    });
+    probeGl();
+}
+
+ViewportWidget::~ViewportWidget() {
+    // The context may already be gone (aboutToBeDestroyed ran releaseGl); otherwise free now,
+    // while the surface still exists.
+    releaseGl();
+}
+
+void ViewportWidget::probeGl() {
+    // A context of the default format (4.5 core, set by main) on an offscreen surface: enough to
+    // ask what the GPU renderer needs without showing a window.
+    QOpenGLContext context;
+    context.setFormat(QSurfaceFormat::defaultFormat());
+    QOffscreenSurface offscreen;
+    if (!context.create()) {
+        gpuProblem_ = tr("no OpenGL context could be created");
+        return;
+    }
+    offscreen.setFormat(context.format());
+    offscreen.create();
+    if (!context.makeCurrent(&offscreen)) {
+        gpuProblem_ = tr("no OpenGL context could be made current");
+        return;
+    }
+    QOpenGLFunctions* f = context.functions();
+    const auto* renderer = reinterpret_cast<const char*>(f->glGetString(GL_RENDERER));
+    const auto* version = reinterpret_cast<const char*>(f->glGetString(GL_VERSION));
+    gpuDescription_ = QStringLiteral("%1, OpenGL %2")
+                          .arg(QString::fromUtf8(renderer ? renderer : "unknown renderer"),
+                               QString::fromUtf8(version ? version : "unknown version"));
+    const QString name = QString::fromUtf8(renderer ? renderer : "");
+    softwareGl_ =
+        name.contains(QStringLiteral("llvmpipe")) || name.contains(QStringLiteral("softpipe")) ||
+        name.contains(QStringLiteral("swrast")) || name.contains(QStringLiteral("SwiftShader")) ||
+        name.contains(QStringLiteral("Software Rasterizer"));
+    std::string why;
+    gpuUsable_ = render::GpuRayCaster::contextSupported(&why);
+    if (!gpuUsable_) {
+        gpuProblem_ = tr("no OpenGL 4.5 context (%1)").arg(QString::fromStdString(why));
+    }
+    context.doneCurrent();
+}
+
+void ViewportWidget::releaseGl() {
+    if (!gpu_) return;
+    surface_->makeCurrent();
+    gpu_.reset();
+    surface_->doneCurrent();
+}
+
+void ViewportWidget::repaint3d() {
+    if (backend_ == Backend::Gpu) {
+        surface_->update();
+    } else {
+        update();
+    }
+}
+
+QImage ViewportWidget::grabFramebuffer() {
+    const double dpr = devicePixelRatioF();
+    const QSize pixels(int(std::lround(width() * dpr)), int(std::lround(height() * dpr)));
+    if (backend_ == Backend::Gpu && surface_->isValid()) {
+        surface_->makeCurrent();
+        QOpenGLFramebufferObject fbo(pixels);
+        QImage image;
+        if (renderGpu(fbo.handle(), pixels)) {
+            if (overlays_) {
+                QOpenGLPaintDevice device(pixels);
+                device.setDevicePixelRatio(dpr);
+                QPainter painter(&device);
+                paintOverlays(painter);
+            }
+            image = fbo.toImage();
+        }
+        surface_->doneCurrent();
+        if (!image.isNull()) return image;
+    }
+    QImage image(pixels, QImage::Format_RGBA8888);
+    image.setDevicePixelRatio(dpr);
+    QPainter painter(&image);
+    paintCpu(painter);
+    return image;
+}
+
+void ViewportWidget::setGpuPolicy(GpuPolicy policy) {
+    policy_ = policy;
+    sceneChanged();
+}
+
+void ViewportWidget::setCpuPixelBudget(int pixels) {
+    cpuPixelBudget_ = std::max(pixels, 64 * 64);
+    sceneChanged();
+}
+
+void ViewportWidget::setOverlaysVisible(bool visible) {
+    overlays_ = visible;
+    repaint3d();
+}
+
+void ViewportWidget::setCropClipHandlesVisible(bool visible) {
+    handlesVisible_ = visible;
+    repaint3d();
+}
+
+bool ViewportWidget::interacting() const {
+    return drag_ != Drag::None || wheeling_ || document_->interacting();
+}
+
+QSize ViewportWidget::fullFrameSize() const {
+    const double dpr = devicePixelRatioF();
+    int w = std::max(1, int(std::lround(width() * dpr)));
+    int h = std::max(1, int(std::lround(height() * dpr)));
+    if (backend_ != Backend::Gpu && double(w) * h > cpuPixelBudget_) {
+        const double s = std::sqrt(double(cpuPixelBudget_) / (double(w) * h));
+        w = std::max(1, int(w * s));
+        h = std::max(1, int(h * s));
+    }
+    return {w, h};
+}
+
+bool ViewportWidget::useGpuFor(Method method) const {
+    if (!gpuUsable_ || policy_ == GpuPolicy::Never) return false;
+    if (softwareGl_ && policy_ != GpuPolicy::Always) return false;
+    return render::gpuRendersMethod(method);
+}
+
+void ViewportWidget::setBackend(Backend backend, const QString& description) {
+    if (backend == backend_ && description == rendererDescription_) return;
+    if (backend != backend_) {
+        // The GL surface covers the view only while the GPU draws; CPU frames are painted by
+        // this widget with the raster engine.
+        container_->setVisible(backend == Backend::Gpu);
+        update();
+    }
+    backend_ = backend;
+    rendererDescription_ = description;
+    emit rendererChanged(description);
+}
+
+bool ViewportWidget::upToDate() const {
+    if (stateDirty_ || settleTimer_.isActive() || interacting()) return false;
+    if (backend_ == Backend::Gpu) return !gpuPreview_ && lastFrame_.error.isEmpty();
+    if (backend_ == Backend::Cpu) {
+        return lastFrame_.requestId == lastRequestId_ && !lastFrame_.preview &&
+               lastFrame_.error.isEmpty() && !lastFrame_.image.isNull();
+    }
+    return false;
+}
+
+void ViewportWidget::sceneChanged() {
+    stateDirty_ = true;
+    scheduleFrame();
+}
+
+void ViewportWidget::scheduleFrame() {
+    if (!isVisible() || !document_->hasVolume()) return;
+    const Method method = document_->renderSettings().method;
+    const bool preview = interacting();
+    if (useGpuFor(method)) {
+        setBackend(Backend::Gpu, tr("GPU ray caster (%1)").arg(gpuDescription_));
+        gpuPreview_ = preview;
+        repaint3d();
+    } else {
+        QString why;
+        if (policy_ == GpuPolicy::Never) {
+            why = tr("the GPU renderer is switched off (--cpu)");
+        } else if (!gpuUsable_) {
+            why = gpuProblem_;
+        } else if (softwareGl_ && policy_ != GpuPolicy::Always) {
+            why = tr("OpenGL is a software rasteriser (%1), slower than this renderer and it "
+                     "would block the window; --gpu uses it anyway")
+                      .arg(gpuDescription_.section(QLatin1Char(','), 0, 0));
+        } else {
+            why = tr("method '%1' is rendered on the CPU")
+                      .arg(QString::fromUtf8(methodName(method).data(),
+                                             int(methodName(method).size())));
+        }
+        setBackend(Backend::Cpu, tr("CPU reference ray caster: %1").arg(why));
+        requestCpuFrame(preview);
+    }
+    if (preview) settleTimer_.start();
+}
+
+void ViewportWidget::refine() {
+    wheeling_ = false;
+    const bool previewShown = backend_ == Backend::Gpu ? gpuPreview_ : lastRequestPreview_;
+    if (!stateDirty_ && !previewShown) return;
+    // Also when a drag is held still: refinement comes when the view is idle, not on release.
+    stateDirty_ = true;
+    if (backend_ == Backend::Gpu) {
+        gpuPreview_ = false;
+        repaint3d();
+    } else {
+        requestCpuFrame(false);
+    }
+}
+
+void ViewportWidget::requestCpuFrame(bool preview) {
+    const QSize full = fullFrameSize();
+    RenderRequest r;
+    r.id = nextRequestId_++;
+    r.scene = document_->scene();
+    r.settings = document_->renderSettings();
+    r.tone = document_->toneMapping();
+    r.preview = preview;
+    if (preview) {
+        r.width = std::max(16, int(full.width() * kPreviewScale));
+        r.height = std::max(16, int(full.height() * kPreviewScale));
+        r.settings.stepFactor *= 2.0;
+    } else {
+        r.width = full.width();
+        r.height = full.height();
+    }
+    r.volumeSerial = document_->volumeSerial();
+    r.classificationSerial = document_->classificationSerial();
+    r.lightingSerial = document_->lightingSerial();
+    lastRequestId_ = r.id;
+    lastRequestPreview_ = preview;
+    if (!preview) stateDirty_ = false;
+    cpu_->request(std::move(r));
+}
+
+void ViewportWidget::cpuFrameReady(const RenderedFrame& frame) {
+    if (frame.templatesUpdated) emit templatesUpdated(frame.templateUpdate, frame.classificationMs);
+    if (backend_ != Backend::Cpu) return;
+    lastFrame_ = frame;
+    if (!frame.image.isNull()) cpuImage_ = frame.image;
+    repaint3d();
+    emit frameShown(frame);
+}
+
+void ViewportWidget::initializeGl() {
+    connect(surface_->context(), &QOpenGLContext::aboutToBeDestroyed, this,
+            &ViewportWidget::releaseGl, Qt::DirectConnection);
+}
+
+void ViewportWidget::resizeGl(int, int) {
+    stateDirty_ = true;
+    scheduleFrame();
+}
+
+void ViewportWidget::resizeEvent(QResizeEvent*) {
+    stateDirty_ = true;
+    scheduleFrame();
+}
+
+void ViewportWidget::showEvent(QShowEvent*) {
+    stateDirty_ = true;
+    scheduleFrame();
+}
+
+bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
+    try {
+        const Scene& scene = document_->scene();
+        if (!gpu_ || gpuVolumeSerial_ != document_->volumeSerial()) {
+            gpu_.reset();
+            render::GpuRayCasterOptions options;
+            options.previewScale = float(kPreviewScale);
+            gpu_ = std::make_unique<render::GpuRayCaster>(scene, options);
+            gpuVolumeSerial_ = document_->volumeSerial();
+            gpuClassificationSerial_ = document_->classificationSerial();
+            gpuLightingSerial_ = document_->lightingSerial();
+        }
+        if (gpuClassificationSerial_ != document_->classificationSerial()) {
+            // Regenerates the changed materials' templates here, on the UI thread: GpuRayCaster
+            // takes no template set made elsewhere (a few ms per material on a GPU machine).
+            QElapsedTimer generation;
+            generation.start();
+            gpu_->setClassification(scene.transferFunction, scene.materials);
+            gpuClassificationSerial_ = document_->classificationSerial();
+            emit templatesUpdated(gpu_->lastTemplateUpdate(), double(generation.elapsed()));
+        }
+        if (gpuLightingSerial_ != document_->lightingSerial()) {
+            gpu_->setLighting(scene.lighting);
+            gpuLightingSerial_ = document_->lightingSerial();
+        }
+        QElapsedTimer timer;
+        timer.start();
+        const bool preview = gpuPreview_;
+        gpu_->render(scene.camera, px.width(), px.height(), document_->renderSettings(),
+                     preview ? render::RenderQuality::Preview : render::RenderQuality::Full);
+        gpu_->present(framebuffer, 0, 0, px.width(), px.height(), document_->toneMapping());
+        QOpenGLFunctions* f = surface_->context()->functions();
+        f->glFinish();  // so the frame time is the frame's, not its submission's
+        // Hand Qt's painter a clean state.
+        f->glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        f->glUseProgram(0);
+        f->glViewport(0, 0, px.width(), px.height());
+        RenderedFrame frame;
+        frame.requestId = nextRequestId_++;
+        frame.preview = preview;
+        frame.method = document_->renderSettings().method;
+        frame.camera = scene.camera;
+        frame.renderMs = double(timer.nsecsElapsed()) / 1e6;
+        frame.size = QSize(gpu_->frameWidth(), gpu_->frameHeight());
+        lastFrame_ = frame;
+        if (!preview) stateDirty_ = false;
+        emit frameShown(frame);
+        return true;
+    } catch (const render::GpuError& e) {
+        // The GPU cannot render this scene at all: CPU from now on, saying why.
+        gpuProblem_ = QString::fromUtf8(e.what());
+    } catch (const std::exception& e) {
+        gpuProblem_ = tr("GPU renderer failed: %1").arg(QString::fromUtf8(e.what()));
+    }
+    gpuUsable_ = false;
+    gpu_.reset();
+    // Fall back at once; the CPU frame arrives from the worker.
+    QMetaObject::invokeMethod(this, &ViewportWidget::sceneChanged, Qt::QueuedConnection);
+    return false;
+}
+
+void ViewportWidget::paintGl() {
+    const double dpr = surface_->devicePixelRatio();
+    const QSize px(int(std::lround(surface_->width() * dpr)),
+                   int(std::lround(surface_->height() * dpr)));
+    QOpenGLFunctions* f = surface_->context()->functions();
+    if (backend_ != Backend::Gpu || !renderGpu(surface_->defaultFramebufferObject(), px)) {
+        // Covered up by the CPU view in a moment; never show stale GPU pixels.
+        const QColor bg = displayColor(document_->toneMapping().background);
+        f->glClearColor(float(bg.redF()), float(bg.greenF()), float(bg.blueF()), 1.0f);
+        f->glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    if (overlays_) {
+        QPainter painter(surface_);
+        paintOverlays(painter);
+    }
+}
+
+void ViewportWidget::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    paintCpu(painter);
+}
+
+void ViewportWidget::paintCpu(QPainter& painter) {
+    const QRect area(QPoint(0, 0), size());
+    painter.fillRect(area, displayColor(document_->toneMapping().background));
+    if (!cpuImage_.isNull()) {
+        // Previews are a third of the size: smooth upscaling hides their pixels.
+        painter.setRenderHint(QPainter::SmoothPixmapTransform,
+                              cpuImage_.size() != area.size() * devicePixelRatioF());
+        painter.drawImage(area, cpuImage_);
+    }
+    if (!lastFrame_.error.isEmpty() || !document_->hasVolume()) {
+        painter.setPen(QColor(230, 230, 230));
+        painter.drawText(area.adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                         document_->hasVolume() ? tr("Cannot render: %1").arg(lastFrame_.error)
+                                                : tr("No volume loaded"));
+    }
+    if (overlays_) paintOverlays(painter);
+}
+
+void ViewportWidget::paintOverlays(QPainter& p) {
+    if (!document_->hasVolume()) return;
+    p.setRenderHint(QPainter::Antialiasing);
+    const Scene& scene = document_->scene();
+    const ViewProjection view(scene.camera, width(), height());
+    const Clipping& clip = document_->renderSettings().clipping;
+    glm::dvec3 lo, hi;
+    scene.worldBounds(lo, hi);
+    const CropClipInteractor interactor(lo, hi);
+    if (clip.cropEnabled) {
+        glm::dvec3 a, b;
+        interactor.effectiveCrop(clip, a, b);
+        p.setPen(QPen(QColor(255, 200, 60, 200), 1.2, Qt::DashLine));
+        for (int e = 0; e < 12; ++e) {
+            const int axis = e / 4, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+            glm::dvec3 p0, p1;
+            p0[a1] = p1[a1] = (e & 1) ? b[a1] : a[a1];
+            p0[a2] = p1[a2] = (e & 2) ? b[a2] : a[a2];
+            p0[axis] = a[axis];
+            p1[axis] = b[axis];
+            QPointF q0, q1;
+            if (view.toView(p0, q0) && view.toView(p1, q1)) p.drawLine(q0, q1);
+        }
+    }
+    if (clip.planeEnabled) {
+        const auto outline = interactor.planeOutline(clip);
+        QPolygonF poly;
+        for (const auto& w : outline) {
+            QPointF q;
+            if (view.toView(w, q)) poly << q;
+        }
+        if (poly.size() >= 3) {
+            p.setPen(QPen(QColor(90, 200, 255, 220), 1.4));
+            p.setBrush(QColor(90, 200, 255, 28));
+            p.drawPolygon(poly);
+            p.setBrush(Qt::NoBrush);
+        }
+    }
+    if (handlesVisible_) {
+        for (const auto& h : interactor.handles(clip, view)) {
+            const bool plane = h.id == CropClipInteractor::kPlaneHandle;
+            p.setPen(QPen(Qt::black, 1.0));
+            p.setBrush(plane ? QColor(90, 200, 255) : QColor(255, 200, 60));
+            p.drawEllipse(h.pixel, 5.5, 5.5);
+        }
+        p.setBrush(Qt::NoBrush);
+    }
+    const double side = std::clamp(0.18 * std::min(width(), height()), 56.0, 110.0);
+    OrientationMarker::paint(p, QRectF(8, height() - side - 8, side, side), scene.camera);
+}
+
+void ViewportWidget::showStandardView(StandardView v) {
+    document_->setCamera(CameraController::standardView(document_->scene().camera, v));
+}
+
+void ViewportWidget::resetView() {
+    document_->setCamera(CameraController::reset(document_->scene()));
+}
+
+void ViewportWidget::setLightFromView(QPointF pos) {
+    const double r = 0.5 * std::min(width(), height());
+    const QPointF disk((pos.x() - 0.5 * width()) / r, -(pos.y() - 0.5 * height()) / r);
+    Lighting lighting = document_->scene().lighting;
+    if (lighting.lights.empty()) lighting.lights.push_back(defaultLight());
+    Light& light = lighting.lights.front();
+    light.type = LightType::Directional;
+    light.direction = LightSphereMapping::worldDirection(
+        document_->scene().camera, disk, QApplication::keyboardModifiers() & Qt::AltModifier);
+    document_->setLighting(lighting, tr("Move light"), gestureSerial_);
+}
+
+void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+    if (drag_ != Drag::None || !document_->hasVolume()) return;
+    const QPointF pos = event->position();
+    const Qt::KeyboardModifiers mods = event->modifiers();
+    const Clipping& clip = document_->renderSettings().clipping;
+    glm::dvec3 lo, hi;
+    document_->scene().worldBounds(lo, hi);
+    const CropClipInteractor interactor(lo, hi);
+    const ViewProjection view(document_->scene().camera, width(), height());
+    const int handle = handlesVisible_ && event->button() == Qt::LeftButton
+                           ? interactor.handleAt(clip, view, pos)
+                           : -1;
+    if (handle >= 0) {
+        drag_ = Drag::Handle;
+        dragHandle_ = handle;
+        dragStartClipping_ = clip;
+    } else if (event->button() == Qt::LeftButton && (mods & Qt::ControlModifier)) {
+        drag_ = Drag::Light;
+    } else if (event->button() == Qt::MiddleButton ||
+               (event->button() == Qt::LeftButton && (mods & Qt::ShiftModifier))) {
+        drag_ = Drag::Pan;
+    } else if (event->button() == Qt::LeftButton) {
+        drag_ = Drag::Orbit;
+    } else if (event->button() == Qt::RightButton) {
+        drag_ = Drag::Zoom;
+    } else {
+        return;
+    }
+    dragStart_ = dragLast_ = pos;
+    gestureSerial_ = document_->beginGesture();
+    if (drag_ == Drag::Light) setLightFromView(pos);
+    event->accept();
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (drag_ == Drag::None) return;
+    const QPointF pos = event->position();
+    const QPointF d = pos - dragLast_;
+    const Camera& cam = document_->scene().camera;
+    switch (drag_) {
+        case Drag::Orbit:
+            document_->setCamera(CameraController::orbit(cam, d.x(), d.y()));
+            break;
+        case Drag::Pan:
+            document_->setCamera(CameraController::pan(cam, d.x(), d.y(), height()));
+            break;
+        case Drag::Zoom:
+            document_->setCamera(CameraController::zoom(cam, -d.y() / 40.0));
+            break;
+        case Drag::Light:
+            setLightFromView(pos);
+            break;
+        case Drag::Handle: {
+            glm::dvec3 lo, hi;
+            document_->scene().worldBounds(lo, hi);
+            const CropClipInteractor interactor(lo, hi);
+            const ViewProjection view(cam, width(), height());
+            const Clipping next =
+                interactor.drag(dragStartClipping_, view, dragHandle_, dragStart_, pos);
+            document_->setClipping(next,
+                                   dragHandle_ == CropClipInteractor::kPlaneHandle
+                                       ? tr("Move clipping plane")
+                                       : tr("Move crop box face"),
+                                   gestureSerial_);
+            break;
+        }
+        case Drag::None:
+            break;
+    }
+    dragLast_ = pos;
+    event->accept();
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
+    if (drag_ == Drag::None) return;
+    drag_ = Drag::None;
+    dragHandle_ = -1;
+    document_->endGesture();
+    event->accept();
+}
+
+void ViewportWidget::wheelEvent(QWheelEvent* event) {
+    if (!document_->hasVolume()) return;
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches == 0.0) return;
+    // A wheel turn is a short interaction: previews while it turns, full quality once it stops.
+    wheeling_ = true;
+    document_->setCamera(CameraController::zoom(document_->scene().camera, notches));
+    event->accept();
+}
+
+}  // namespace diaphane::ui
