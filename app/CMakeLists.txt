@@ -1,7 +1,11 @@
 find_package(nlohmann_json REQUIRED)
 
+# diaphane_bench: the `bench` subcommand (the only place VTK is linked).
+add_subdirectory(bench)
+
 add_executable(diaphane-cli
     cli/Args.cpp
+    cli/BenchCommand.cpp
     cli/InfoCommand.cpp
     cli/MovieCommand.cpp
     cli/RenderCommand.cpp
@@ -11,6 +15,7 @@ add_executable(diaphane-cli
 )
 target_link_libraries(diaphane-cli PRIVATE diaphane_core diaphane_io diaphane_render
                       nlohmann_json::nlohmann_json diaphane_warnings)
+target_link_libraries(diaphane-cli PRIVATE diaphane_bench)
 target_compile_definitions(diaphane-cli PRIVATE DIAPHANE_VERSION="${PROJECT_VERSION}")
 # render/movie --project: projects, their data through io/, movies and screenshots.
 target_link_libraries(diaphane-cli PRIVATE diaphane_export diaphane_project_io)

@@ -73,6 +73,17 @@ endif()
 # Projects, movies and screenshots (issue 8).
 add_subdirectory(project)
 
+# diaphane-cli bench: a tiny run's files, columns and values, and the benchmark's own pieces.
+# Timings are measured by the benchmark, never asserted here.
+if(TARGET diaphane-cli AND TARGET diaphane_bench)
+    add_executable(bench_tests bench/BenchTest.cpp)
+    target_link_libraries(bench_tests PRIVATE diaphane_bench diaphane_test_support
+                          GTest::gtest_main diaphane_warnings)
+    target_compile_definitions(bench_tests PRIVATE DIAPHANE_CLI="$<TARGET_FILE:diaphane-cli>")
+    add_dependencies(bench_tests diaphane-cli)
+    gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bench TIMEOUT 900)
+endif()
+
 # core/ stays free of Qt, OpenGL and VTK (its io/ readers aside).
 add_test(NAME core_layering
     COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)

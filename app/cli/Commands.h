@@ -14,6 +14,7 @@ class Args;
 int runRender(const ArgList& args);
 int runInfo(const ArgList& args);
 int runTemplates(const ArgList& args);
+int runBench(const ArgList& args);
 int runMovie(const ArgList& args);
 /// render --project FILE, with render's declared options (only --out, --size and --threads
 /// apply: the project holds the rest).

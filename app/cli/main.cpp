@@ -31,7 +31,11 @@ void printUsage(FILE* to) {
                  "          [--azimuth-sweep DEG] [--elevation-swing DEG] [--threads N]\n"
                  "  info    --phantom NAME [--color] [--json]\n"
                  "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
-                 "          [--refractive-index N] [--merge-grid G] [--json]\n");
+                 "          [--refractive-index N] [--merge-grid G] [--json]\n"
+                 "  bench   [--quick|--full] --out DIR [--cache DIR] [--threads N] [--data DIR]\n"
+                 "          [--no-vtk] [--no-gpu] [--no-data]  (VTK rows need X: xvfb-run -a)\n"
+                 "          [--scenes head,head-colour,hand-colour,lidc-ct] [--no-scaling]\n"
+                 "          [--size N] [--resolution N] [--max-spp N] [--frames N]\n");
 }
 
 }  // namespace
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
         if (command == "render") return runRender(args);
         if (command == "info") return runInfo(args);
         if (command == "templates") return runTemplates(args);
+        if (command == "bench") return runBench(args);
         if (command == "movie") return runMovie(args);
         throw UsageError("unknown command '" + command + "' (try --help)");
     } catch (const UsageError& e) {

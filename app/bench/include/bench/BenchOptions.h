@@ -1,0 +1,35 @@
+#pragma once
+// What `diaphane-cli bench` was asked to do.
+
+#include <string>
+#include <vector>
+
+namespace diaphane::bench {
+
+/// tiny: a smoke run for the test (seconds); quick: under 10 minutes on a 2-core machine; full:
+/// larger images, every sweep on every scene, longer references.
+enum class BenchMode { Tiny, Quick, Full };
+
+struct BenchOptions {
+    BenchMode mode = BenchMode::Quick;
+    std::string outDir;
+    /// Where converged references are kept between runs; empty = outDir/cache.
+    std::string cacheDir;
+    /// Worker threads of the CPU renderers, 0 = all cores.
+    int threads = 0;
+    bool vtk = true;  ///< time VTK's mappers (needs an X display: run under xvfb-run -a)
+    bool gpu = true;  ///< time the GPU renderer (headless EGL)
+    /// Root of the real data (../shared/data); empty = none, the CT scene is skipped.
+    std::string dataRoot;
+    /// The command line as typed, for results.md.
+    std::string commandLine;
+    // Overrides of the mode's plan (0 / empty = the mode's), to rerun one part of a run.
+    int imageSize = 0;
+    int phantomSize = 0;
+    int referenceMaxSpp = 0;
+    int frames = 0;
+    std::vector<std::string> scenes;  ///< scene ids to run (empty = all)
+    bool scaling = true;              ///< the scaling rows
+};
+
+}  // namespace diaphane::bench

@@ -1,0 +1,80 @@
+#pragma once
+// Everything one benchmark run measured, for results.md and docs/BENCHMARKS.md.
+
+#include <string>
+#include <vector>
+
+#include "bench/BenchOptions.h"
+#include "bench/BenchPlan.h"
+#include "bench/MachineInfo.h"
+#include "bench/ResultTable.h"
+
+namespace diaphane::bench {
+
+struct SceneSummary {
+    std::string id;
+    std::string description;
+    std::string volume;  ///< "96x96x96"
+    // The reference and its noise.
+    int referenceSpp = 0;
+    double referenceRmsNoise = 0.0;
+    double referenceMeanNoise = 0.0;
+    double referenceHalvesRmse = 0.0;
+    double referenceHalvesSsim = 0.0;
+    double referenceMs = 0.0;
+    bool referenceFromCache = false;
+    std::string referenceImage;
+    std::string sheetImage;      ///< reference and methods side by side
+    double casterSetupMs = 0.0;  ///< CpuRayCaster construction (templates included)
+    /// Whether a camera move during the templates-cached timing recomputed light-volume cells
+    /// (it must not).
+    std::uint64_t cellsRecomputedByCameraMoves = 0;
+};
+
+struct RegenerationSummary {
+    std::string scene;
+    int materials = 0;
+    int templatesPerMaterial = 0;
+    int runs = 0;
+    double msMedian = 0.0;  ///< TemplateLibrary::update regenerating every material
+    double msMin = 0.0;
+    double msMax = 0.0;
+    double editMsMedian = 0.0;  ///< CpuRayCaster::setClassification for the same edit
+    std::size_t packedBytes = 0;
+    std::size_t floatBytes = 0;
+    int photonsMin = 0, photonsMax = 0;
+    double photonsMean = 0.0;
+};
+
+/// Templates at the paper's setting (opacity 0.5, threshold 0.01), as `diaphane-cli templates`.
+struct PaperComparison {
+    int photonsOneLight = 0;
+    int photonsFourLights = 0;
+    double shareOneLight = 0.0;
+    double shareFourLights = 0.0;
+    std::size_t bytesPerTemplate = 0;  ///< packed, four lights
+    std::size_t bytesFourByEight = 0;
+};
+
+struct BenchReport {
+    BenchOptions options;
+    BenchPlan plan;
+    MachineInfo machine;
+    std::string startedUtc;
+    double loadBefore = 0.0;
+    double loadAfter = 0.0;
+    double loadMax = 0.0;  ///< highest 1-minute load seen between scenes
+    double wallSeconds = 0.0;
+    int threads = 0;
+    std::string gpuDescription;  ///< empty when no GPU rows
+    std::string gpuReason;       ///< why not
+    std::string vtkReason;       ///< why no VTK rows (empty when they ran)
+    std::string vtkGpuDescription;
+    std::vector<SceneSummary> scenes;
+    std::vector<RegenerationSummary> regeneration;
+    PaperComparison paper;
+    std::vector<std::string> notes;
+    ResultTable table;
+};
+
+}  // namespace diaphane::bench

@@ -1,0 +1,70 @@
+// diaphane-cli bench: speed against error for every method, with GPU and VTK rows, written to
+// results.csv, results.md, pareto.png and per-scene PNGs (app/bench, docs/BENCHMARKS.md).
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "Args.h"
+#include "Commands.h"
+#include "bench/BenchScenes.h"
+#include "bench/Benchmark.h"
+#include "bench/ReportWriter.h"
+
+namespace diaphane::cli {
+
+int runBench(const ArgList& argv) {
+    // --tiny is the test's smoke run; it is not in the usage text.
+    const Args args(
+        argv,
+        {"out", "cache", "threads", "data", "size", "resolution", "max-spp", "frames", "scenes"},
+        {"quick", "full", "tiny", "no-vtk", "no-gpu", "no-data", "no-scaling"});
+    const auto out = args.get("out");
+    if (!out) throw UsageError("bench needs --out DIR");
+    const int modes = int(args.flag("quick")) + int(args.flag("full")) + int(args.flag("tiny"));
+    if (modes > 1) throw UsageError("give one of --quick and --full");
+    bench::BenchOptions options;
+    options.mode = args.flag("full")   ? bench::BenchMode::Full
+                   : args.flag("tiny") ? bench::BenchMode::Tiny
+                                       : bench::BenchMode::Quick;
+    options.outDir = *out;
+    options.cacheDir = args.getOr("cache", "");
+    options.threads = args.getInt("threads", 0, 0, 1024);
+    options.vtk = !args.flag("no-vtk");
+    options.gpu = !args.flag("no-gpu");
+    options.dataRoot = args.flag("no-data") ? "" : args.getOr("data", bench::defaultDataRoot());
+    // Overrides, to rerun one part of a run (e.g. the timings after a disturbed run).
+    options.imageSize = args.getInt("size", 0, 16, 4096);
+    options.phantomSize = args.getInt("resolution", 0, 8, 1024);
+    options.referenceMaxSpp = args.getInt("max-spp", 0, 2, 1 << 20);
+    options.frames = args.getInt("frames", 0, 5, 1000);
+    options.scaling = !args.flag("no-scaling");
+    if (const auto list = args.get("scenes")) {
+        std::size_t pos = 0;
+        while (pos <= list->size()) {
+            const std::size_t comma = std::min(list->find(',', pos), list->size());
+            if (comma > pos) options.scenes.push_back(list->substr(pos, comma - pos));
+            pos = comma + 1;
+        }
+    }
+    options.commandLine = "diaphane-cli bench";
+    for (const std::string& a : argv) options.commandLine += " " + a;
+
+    bench::Benchmark benchmark(options, [](const std::string& line) {
+        std::fprintf(stderr, "%s\n", line.c_str());
+        std::fflush(stderr);
+    });
+    const bench::BenchReport report = benchmark.run();
+    for (const bench::GoalResult& g : bench::ReportWriter::goals(report)) {
+        std::printf("%-9s %-14s %s: %s\n",
+                    !g.verdict.empty() ? "paper"
+                    : !g.measurable    ? "n/a"
+                    : g.met            ? "met"
+                                       : "MISSED",
+                    g.scene.c_str(), g.goal.c_str(), g.measured.c_str());
+    }
+    std::printf("%s/results.md\n", options.outDir.c_str());
+    return 0;
+}
+
+}  // namespace diaphane::cli

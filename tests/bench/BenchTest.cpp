@@ -1,0 +1,269 @@
+// diaphane-cli bench: a tiny run writes every file with the promised columns and sane values,
+// and the benchmark's own pieces (Pareto front, paired timing, CSV, reference keys) behave.
+// No timing is asserted: speed is measured by the benchmark, never by tests.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/BenchScenes.h"
+#include "bench/FrameTiming.h"
+#include "bench/ParetoPlot.h"
+#include "bench/ReferenceCache.h"
+#include "bench/ResultTable.h"
+#include "core/Image.h"
+#include "support/TestSupport.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace diaphane;
+
+struct Result {
+    int exitCode;
+    std::string output;
+};
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(DIAPHANE_CLI) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    Result r{-1, {}};
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
+    const int status = pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+// Splits one CSV line (fields may be quoted, with "" for a quote).
+std::vector<std::string> csvFields(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                out.back() += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                out.back() += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            out.emplace_back();
+        } else {
+            out.back() += c;
+        }
+    }
+    return out;
+}
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// One tiny run (seconds, not minutes); ctest runs each test in its own process, so the checks
+// of that run share one test instead of running it three times.
+class TinyRun {
+public:
+    TinyRun() : dir_(test::makeTempDir("diaphane-bench")) {
+        result_ = run("bench --tiny --no-data --out " + dir_);
+    }
+    ~TinyRun() {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    const std::string& dir() const { return dir_; }
+    const Result& result() const { return result_; }
+
+private:
+    std::string dir_;
+    Result result_;
+};
+
+void expectEveryFile(const TinyRun& t) {
+    const fs::path d(t.dir());
+    for (const char* f : {"results.csv", "results.md", "pareto.png", "images/head/reference.png",
+                          "images/head/templates.png", "images/head/sheet.png"}) {
+        EXPECT_TRUE(fs::is_regular_file(d / f)) << f;
+        if (fs::is_regular_file(d / f)) {
+            EXPECT_GT(fs::file_size(d / f), 0u) << f;
+        }
+    }
+    const Rgba8Image plot = readPng((d / "pareto.png").string());
+    EXPECT_GT(plot.width, 100);
+    EXPECT_GT(plot.height, 100);
+}
+
+void expectColumnsAndSaneValues(const TinyRun& t) {
+    std::ifstream in(fs::path(t.dir()) / "results.csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line));
+    const std::vector<std::string> header = csvFields(line);
+    std::map<std::string, std::size_t> col;
+    for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+    for (const char* c : {"scene", "method", "settings", "width", "height", "ms_median", "rmse",
+                          "rmse_fit", "psnr", "ssim", "lighting_bytes", "device", "ms_build",
+                          "relmse", "ssim_fit", "ratio_to_unlit", "ratio_to_vtk_cpu_shaded"}) {
+        ASSERT_TRUE(col.count(c)) << "missing column " << c;
+    }
+    std::set<std::string> methods;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> f = csvFields(line);
+        ASSERT_EQ(f.size(), header.size()) << line;
+        ++rows;
+        methods.insert(f[col["method"]]);
+        EXPECT_GT(std::stoi(f[col["width"]]), 0) << line;
+        EXPECT_GT(std::stoi(f[col["height"]]), 0) << line;
+        const double ms = std::stod(f[col["ms_median"]]);
+        EXPECT_TRUE(std::isfinite(ms) && ms > 0.0) << line;
+        // Error columns are empty where there is no reference (scaling rows); else finite.
+        for (const char* c : {"rmse", "rmse_fit", "relmse"}) {
+            const std::string& v = f[col[c]];
+            if (v.empty()) continue;
+            const double x = std::stod(v);
+            EXPECT_TRUE(std::isfinite(x) && x >= 0.0) << c << " in " << line;
+        }
+        if (!f[col["ssim"]].empty()) {
+            const double s = std::stod(f[col["ssim"]]);
+            EXPECT_TRUE(s >= -1.0 && s <= 1.0) << line;
+        }
+        if (!f[col["lighting_bytes"]].empty()) {
+            EXPECT_GE(std::stod(f[col["lighting_bytes"]]), 0.0) << line;
+        }
+        if (!f[col["ratio_to_unlit"]].empty()) {
+            const double r = std::stod(f[col["ratio_to_unlit"]]);
+            EXPECT_TRUE(std::isfinite(r) && r > 0.0) << line;
+        }
+    }
+    EXPECT_GT(rows, 10);
+    for (const char* m :
+         {"unlit", "phong", "shadow", "templates", "templates-cached", "pathtrace"}) {
+        EXPECT_TRUE(methods.count(m)) << "no row for " << m;
+    }
+}
+
+void expectReport(const TinyRun& t) {
+    const std::string md = readFile(fs::path(t.dir()) / "results.md");
+    EXPECT_NE(md.find("## Goals"), std::string::npos);
+    EXPECT_NE(md.find("## References"), std::string::npos);
+    EXPECT_NE(md.find("Machine:"), std::string::npos);
+    EXPECT_NE(md.find("Command: `diaphane-cli bench --tiny"), std::string::npos);
+    // VTK rows either ran or say why not; they are never made up.
+    const bool vtkRan =
+        readFile(fs::path(t.dir()) / "results.csv").find(",vtk-cpu,") != std::string::npos;
+    if (!vtkRan) {
+        EXPECT_NE(md.find("VTK rows: skipped ("), std::string::npos) << md;
+    }
+}
+
+TEST(BenchRun, TinyRunWritesEveryFileWithThePromisedColumnsAndAReport) {
+    const TinyRun t;
+    ASSERT_EQ(t.result().exitCode, 0) << t.result().output;
+    {
+        SCOPED_TRACE("files");
+        expectEveryFile(t);
+    }
+    {
+        SCOPED_TRACE("results.csv");
+        expectColumnsAndSaneValues(t);
+    }
+    {
+        SCOPED_TRACE("results.md");
+        expectReport(t);
+    }
+}
+
+TEST(BenchCli, BadArgumentsGiveOneLineAndExitTwo) {
+    for (const char* args : {"bench", "bench --quick --full --out x", "bench --out x --bogus"}) {
+        const Result r = run(args);
+        EXPECT_EQ(r.exitCode, 2) << args << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    }
+}
+
+TEST(ParetoFront, KeepsOnlyPointsNothingBeats) {
+    const std::vector<bench::PlotPoint> pts = {{10, 0.5, "a", "unlit"},
+                                               {20, 0.6, "dominated", "phong"},
+                                               {30, 0.2, "b", "templates"},
+                                               {5, 0.9, "fast", "unlit"},
+                                               {40, 0.2, "tie but slower", "shadow"}};
+    const std::vector<std::size_t> f = bench::ParetoPlot::front(pts);
+    ASSERT_EQ(f.size(), 3u);
+    EXPECT_EQ(pts[f[0]].label, "fast");
+    EXPECT_EQ(pts[f[1]].label, "a");
+    EXPECT_EQ(pts[f[2]].label, "b");
+}
+
+TEST(FrameTiming, RatioIsTheMedianOfPairs) {
+    bench::PairedTiming p;
+    p.subject.ms = {2, 4, 100, 6};
+    p.baseline.ms = {1, 2, 10, 3};
+    EXPECT_DOUBLE_EQ(p.ratio(), 2.0);  // ratios 2, 2, 10, 2
+    EXPECT_DOUBLE_EQ(p.subject.median(), 5.0);
+    int calls = 0;
+    const bench::PairedTiming q = bench::timeInterleaved(
+        5, [&](int) { ++calls; }, [&](int) { ++calls; });
+    EXPECT_EQ(calls, 10);
+    EXPECT_EQ(q.subject.ms.size(), 5u);
+}
+
+TEST(ResultTable, QuotesFieldsAndLeavesMissingNumbersEmpty) {
+    bench::ResultTable t;
+    bench::ResultRow r;
+    r.scene = "s";
+    r.method = "templates";
+    r.settings = "a=1,b=\"2\"";
+    r.msMedian = 1.5;
+    t.add(r);
+    const std::string path = test::makeTempDir("diaphane-bench-csv") + "/r.csv";
+    t.writeCsv(path);
+    std::ifstream in(path);
+    std::string header, line;
+    std::getline(in, header);
+    std::getline(in, line);
+    const std::vector<std::string> f = csvFields(line);
+    ASSERT_EQ(f.size(), bench::ResultTable::columns().size());
+    EXPECT_EQ(f[3], "a=1,b=\"2\"");
+    EXPECT_EQ(f[10], "1.5");
+    EXPECT_EQ(f[16], "");  // rmse: not measured
+    EXPECT_EQ(bench::formatNumber(std::nan("")), "");
+}
+
+TEST(ReferenceCache, KeyChangesWithWhatTheReferenceDependsOn) {
+    const bench::BenchPlan plan = bench::BenchPlan::forMode(bench::BenchMode::Tiny);
+    const bench::BenchScene a = bench::benchPhantom("head", false, 16);
+    bench::BenchScene b = bench::benchPhantom("head", false, 16);
+    EXPECT_EQ(bench::ReferenceCache::key(a, 32, 32, plan),
+              bench::ReferenceCache::key(b, 32, 32, plan));
+    EXPECT_NE(bench::ReferenceCache::key(a, 32, 32, plan),
+              bench::ReferenceCache::key(a, 32, 24, plan));
+    b.scene.materials[0].opacity *= 0.5f;
+    EXPECT_NE(bench::ReferenceCache::key(a, 32, 32, plan),
+              bench::ReferenceCache::key(b, 32, 32, plan));
+    bench::BenchScene c = bench::benchPhantom("head", false, 16);
+    c.scene.camera.orbit(1.0, 0.0);
+    EXPECT_NE(bench::ReferenceCache::key(a, 32, 32, plan),
+              bench::ReferenceCache::key(c, 32, 32, plan));
+}
+
+}  // namespace
