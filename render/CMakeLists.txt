@@ -8,6 +8,7 @@ set(DIAPHANE_SHADER_FILES
     block_ranges.comp
     block_visibility.comp
     camera.glsl
+    chandrasekhar.glsl
     classification.glsl
     clipping.glsl
     compositing.glsl

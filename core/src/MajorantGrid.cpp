@@ -1,4 +1,5 @@
 #include "core/MajorantGrid.h"
+#include "core/ShadowRay.h"
 
 #include <cmath>
 
@@ -35,20 +36,7 @@ glm::ivec3 MajorantGrid::cellOf(glm::dvec3 voxel) const {
 }
 
 bool MajorantGrid::clip(glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) const {
-    const glm::dvec3 lo(-0.5), hi = glm::dvec3(volumeDims_) - 0.5;
-    t0 = 0.0;
-    t1 = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-        if (d[a] == 0.0) {
-            if (o[a] < lo[a] || o[a] > hi[a]) return false;
-            continue;
-        }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    return t0 < t1;
+    return clipRayToVolume(o, d, volumeDims_, t0, t1);
 }
 
 }  // namespace diaphane

@@ -6,22 +6,9 @@
 #include "core/VolumeSampler.h"
 
 namespace diaphane::render {
-namespace {
-
-// Samples of the multiple-scattering gain H(1)^2 over albedo 0..1, interpolated linearly by the
-// texture unit. All ones until core's gain is wired in.
-constexpr int kGainSize = 256;
-
-}  // namespace
 
 GpuTemplates::GpuTemplates()
-    : uniforms_(GlBuffer::create(sizeof(TemplateBlock), nullptr, "the template uniform block")),
-      gain_(GlTexture::create(GL_TEXTURE_1D, GL_R32F, glm::ivec3(kGainSize, 1, 1),
-                              "the multiple-scattering gain table")) {
-    std::vector<float> gain(kGainSize, 1.0f);
-    glTextureSubImage1D(gain_.id(), 0, 0, kGainSize, GL_RED, GL_FLOAT, gain.data());
-    gain_.setSampling(GL_LINEAR);
-}
+    : uniforms_(GlBuffer::create(sizeof(TemplateBlock), nullptr, "the template uniform block")) {}
 
 std::size_t GpuTemplates::upload(std::shared_ptr<const TemplateSet> set,
                                  const Classification& classification, double referenceStepMm,
@@ -93,7 +80,8 @@ void GpuTemplates::bind(const RenderSettings& s) const {
     block.switches =
         glm::ivec4(std::max(1, int(std::lround(s.thinPartMultiple))), s.templatesPerSample,
                    s.packedTemplates ? 1 : 0, s.templateBoundaries ? 1 : 0);
-    block.params = glm::vec4(s.earlyPhotonThreshold, 0.0f, float(materialCount_), 0.0f);
+    block.params = glm::vec4(s.earlyPhotonThreshold, s.multipleScattering ? 1.0f : 0.0f,
+                             float(materialCount_), 0.0f);
     // The same rotations as TemplateEstimator's constructor, computed the same way.
     for (int k = 0; k < kTemplateRotations; ++k) {
         const double angle = 2.0 * 3.14159265358979323846 * k / kTemplateRotations;
@@ -105,12 +93,11 @@ void GpuTemplates::bind(const RenderSettings& s) const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::kTemplatesBlock, templateEntries_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::kPackedPhotonsBlock, packedPhotons_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding::kFloatPhotonsBlock, floatPhotons_.id());
-    glBindTextureUnit(binding::kScatteringGain, gain_.id());
 }
 
 std::size_t GpuTemplates::gpuBytes() const {
     return materials_.byteCount() + templateEntries_.byteCount() + packedPhotons_.byteCount() +
-           floatPhotons_.byteCount() + uniforms_.byteCount() + gain_.byteCount();
+           floatPhotons_.byteCount() + uniforms_.byteCount();
 }
 
 }  // namespace diaphane::render

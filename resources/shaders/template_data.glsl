@@ -38,7 +38,6 @@ layout(std140, binding = 4) uniform TemplateBlock {
                               // z: materials in uMaterials
     vec4 uRotations[kRotations];  // xy: cos, sin of the per-cell rotation about the light
 };
-layout(binding = 6) uniform sampler1D uScatteringGain;  // H(1)^2 over albedo 0..1
 
 struct Photon {
     vec3 offset;   // mean free paths from the template centre
@@ -61,10 +60,4 @@ Photon photon(GpuTemplate t, uint i) {
     if (uTemplateSwitches.z != 0) return unpack(uPackedPhotons[t.firstPhoton + i], t);
     const vec4 f = uFloatPhotons[t.firstPhoton + i];
     return Photon(f.xyz, f.w);
-}
-
-// multipleScatteringGain: H(1)^2 of an albedo, from the table core builds.
-float multipleScatteringGain(float albedo) {
-    const float n = float(textureSize(uScatteringGain, 0));
-    return texture(uScatteringGain, (clamp(albedo, 0.0, 1.0) * (n - 1.0) + 0.5) / n).r;
 }

@@ -3,7 +3,9 @@
 // the light's side weighted by its occlusion (and the thin-part test further along the same
 // line) and coloured by the albedo where it lies; photons in another material moved by the
 // refractive-index ratio and reweighted by the opacity ratio, or mirrored under total internal
-// reflection; early photon termination by energy x ray transmittance.
+// reflection; early photon termination by energy x ray transmittance; the multiple-scattering
+// gain of the sample's albedo.
+#include "chandrasekhar.glsl"
 #include "classification.glsl"
 #include "lights.glsl"
 #include "stats.glsl"

@@ -87,6 +87,7 @@ TEST_F(GpuTemplatesMatchCpu, WithPackedPhotonsAndOtherOptions) {
              s.templatesPerSample = 1;
              s.thinPartMultiple = 1.0f;
          }},
+        {"single-scattering", [](RenderSettings& s) { s.multipleScattering = false; }},
         {"every-photon-no-boundaries",
          [](RenderSettings& s) {
              s.earlyPhotonThreshold = 0.0f;

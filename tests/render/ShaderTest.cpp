@@ -227,7 +227,6 @@ TEST_F(ShadersOnContext, BlocksAndBindingsMatchTheCppSide) {
     EXPECT_EQ(stride("uMaterials[0].scaleMm"), int(sizeof(GpuMaterialEntry)));
     EXPECT_EQ(stride("uTemplates[0].photonCount"), int(sizeof(GpuTemplateEntry)));
     EXPECT_EQ(samplerUnit(t, "uMaterialTable"), binding::kMaterialTable);
-    EXPECT_EQ(samplerUnit(t, "uScatteringGain"), binding::kScatteringGain);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #pragma once
 // The scatterer templates on the GPU: every material's optics and template list, every
 // template's photons in the paper's 32-bit packing (PackedTemplate words, 4 bytes a photon)
-// and as floats (what the CPU reads when settings.packedTemplates is off), in storage buffers,
-// plus the multiple-scattering gain table. Rebuilt from a TemplateSet snapshot of core's
+// and as floats (what the CPU reads when settings.packedTemplates is off), in storage buffers.
+// Rebuilt from a TemplateSet snapshot of core's
 // TemplateLibrary; a material edit that leaves every template as it was uploads only the few
 // bytes of material optics.
 
@@ -14,7 +14,6 @@
 #include "core/RenderSettings.h"
 #include "core/TemplateLibrary.h"
 #include "render/GlBuffer.h"
-#include "render/GlTexture.h"
 #include "render/ShaderBlocks.h"
 
 namespace diaphane::render {
@@ -48,7 +47,6 @@ private:
     GlBuffer packedPhotons_;
     GlBuffer floatPhotons_;
     GlBuffer uniforms_;
-    GlTexture gain_;
 };
 
 }  // namespace diaphane::render

@@ -32,7 +32,6 @@ inline constexpr int kOpticsTable = 2;
 inline constexpr int kMaterialTable = 3;
 inline constexpr int kBlockVisible = 4;
 inline constexpr int kVisibleCount = 5;
-inline constexpr int kScatteringGain = 6;
 // Image units: the compute passes' grids, the ray state kept between passes.
 inline constexpr int kBlockRangesImage = 0;
 inline constexpr int kBlockVisibleImage = 1;
