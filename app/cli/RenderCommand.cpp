@@ -105,8 +105,9 @@ int runRender(const ArgList& argv) {
         } else if (*res == "quarter") {
             settings.lightVolume.downsample = 4;
         } else {
-            throw UsageError("option --light-volume-resolution expects full, half or quarter, got '" +
-                             *res + "'");
+            throw UsageError(
+                "option --light-volume-resolution expects full, half or quarter, got '" + *res +
+                "'");
         }
     }
     if (args.flag("no-global-shadow")) settings.lightVolume.globalShadow = false;

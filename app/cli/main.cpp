@@ -12,22 +12,23 @@
 namespace {
 
 void printUsage(FILE* to) {
-    std::fprintf(to,
-                 "usage: diaphane-cli COMMAND [OPTIONS]\n"
-                 "  --version                 print the version\n"
-                 "  render  --phantom NAME [--color] --size WxH --out FILE.png\n"
-                 "          --method unlit|phong|shadow|templates|pathtrace\n"
-                 "          [--threads N] [--azimuth DEG] [--elevation DEG]\n"
-                 "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
-                 "          [--gpu]  on the GPU (OpenGL 4.5, headless EGL), else the CPU\n"
-                 "          [--light-dir X,Y,Z] [--ambient A]\n"
-                 "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
-                 "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
-                 "          [--no-boundaries]\n"
-                 "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
-                 "  info    --phantom NAME [--color] [--json]\n"
-                 "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
-                 "          [--refractive-index N] [--merge-grid G] [--json]\n");
+    std::fprintf(
+        to,
+        "usage: diaphane-cli COMMAND [OPTIONS]\n"
+        "  --version                 print the version\n"
+        "  render  --phantom NAME [--color] --size WxH --out FILE.png\n"
+        "          --method unlit|phong|shadow|templates|pathtrace\n"
+        "          [--threads N] [--azimuth DEG] [--elevation DEG]\n"
+        "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
+        "          [--gpu]  on the GPU (OpenGL 4.5, headless EGL), else the CPU\n"
+        "          [--light-dir X,Y,Z] [--ambient A]\n"
+        "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
+        "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
+        "          [--no-boundaries]\n"
+        "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
+        "  info    --phantom NAME [--color] [--json]\n"
+        "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
+        "          [--refractive-index N] [--merge-grid G] [--json]\n");
 }
 
 }  // namespace

@@ -248,7 +248,8 @@ void CpuRayCaster::setLighting(const Lighting& lighting) {
     coarse_.lightingCurrent = false;
 }
 
-bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s, int downsample) const {
+bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s,
+                                int downsample) const {
     if (!c.volume || !c.lightingCurrent) return false;
     const RenderSettings& o = c.settings;
     LightVolumeOptions want = s.lightVolume;
@@ -262,12 +263,13 @@ LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings
     LightVolumeStats stats;
     if (cacheMatches(c, s, downsample)) {
         // Same light and options: only a classification edit can have changed anything.
-        stats = c.volume->update(c.classification, classification_, templates_.current(),
-                                 lighting_, s, s.threads);
+        stats = c.volume->update(c.classification, classification_, templates_.current(), lighting_,
+                                 s, s.threads);
     } else {
         LightVolumeOptions options = s.lightVolume;
         options.downsample = downsample;
-        c.volume = std::make_unique<LightVolume>(sampler_, voxelFromWorld_, referenceStep_, options);
+        c.volume =
+            std::make_unique<LightVolume>(sampler_, voxelFromWorld_, referenceStep_, options);
         stats = c.volume->build(classification_, templates_.current(), lighting_, s, s.threads);
         c.settings = s;
         c.lightingCurrent = true;

@@ -21,9 +21,8 @@ std::string_view methodName(Method m) {
 }
 
 std::optional<Method> methodFromName(std::string_view name) {
-    for (Method m :
-         {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates, Method::PathTrace,
-          Method::TemplatesCached}) {
+    for (Method m : {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates,
+                     Method::PathTrace, Method::TemplatesCached}) {
         if (methodName(m) == name) return m;
     }
     return std::nullopt;

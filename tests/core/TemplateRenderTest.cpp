@@ -108,7 +108,7 @@ TEST(TemplateRendering, PackedPhotonsChangeTheImageLittle) {
     const Image p = caster.render(s.camera, 48, 48, rs);
     const double e = test::rmse(f, p);
     std::printf("packed vs float templates: RMSE %.6f, max %.5f\n", e, test::maxDifference(f, p));
-    EXPECT_GT(e, 0.0);  // the packing is lossy; zero would mean it was not used
+    EXPECT_GT(e, 0.0);   // the packing is lossy; zero would mean it was not used
     EXPECT_LT(e, 0.01);  // images of mean brightness about 0.15
 }
 

@@ -10,11 +10,11 @@ namespace diaphane {
 
 /// What a renderer estimates for S in L = ambient + light radiance x S (METHOD.md §7).
 enum class Method {
-    Unlit,      ///< S = 1
-    Phong,      ///< gradient Blinn-Phong
-    Shadow,     ///< transmittance to the light along a shadow ray: exact single scattering
-    Templates,  ///< scatterer templates per sample (METHOD.md §4-§5)
-    PathTrace,  ///< Monte Carlo reference (METHOD.md §7); not a ray-casting method
+    Unlit,            ///< S = 1
+    Phong,            ///< gradient Blinn-Phong
+    Shadow,           ///< transmittance to the light along a shadow ray: exact single scattering
+    Templates,        ///< scatterer templates per sample (METHOD.md §4-§5)
+    PathTrace,        ///< Monte Carlo reference (METHOD.md §7); not a ray-casting method
     TemplatesCached,  ///< the template estimate read from a light volume (one fetch per sample)
 };
 
