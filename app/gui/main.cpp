@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName(QStringLiteral("Diaphane"));
     QApplication::setApplicationName(QStringLiteral("Diaphane"));
     QApplication::setApplicationVersion(QStringLiteral(DIAPHANE_VERSION));
+    // Matches the installed desktop entry (packaging/), so the window gets its icon and name.
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.diaphane.Diaphane"));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Volume rendering with scatterer templates."));
@@ -34,9 +36,10 @@ int main(int argc, char** argv) {
     parser.addOption(cpu);
     parser.addOption(gpu);
     parser.addOption(freshLayout);
-    parser.addPositionalArgument(QStringLiteral("path"),
-                                 QStringLiteral("A volume file or folder to open (else the demo)."),
-                                 QStringLiteral("[path]"));
+    parser.addPositionalArgument(
+        QStringLiteral("path"),
+        QStringLiteral("A project (.diaphane), volume file or folder to open (else the demo)."),
+        QStringLiteral("[path]"));
     parser.process(app);
 
     diaphane::ui::MainWindow::Options options;
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
     window.show();
     if (!parser.positionalArguments().isEmpty()) {
         const QString path = parser.positionalArguments().front();
-        QTimer::singleShot(0, &window, [&window, path] { window.opener()->openPath(path); });
+        QTimer::singleShot(0, &window, [&window, path] { window.openAny(path); });
     }
     return app.exec();
 }

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 #include <memory>
 
@@ -14,6 +16,7 @@
 #include "render/GpuRayCaster.h"
 #include "ui/MainWindow.h"
 #include "ui/OrientationMarker.h"
+#include "ui/ProjectController.h"
 #include "ui/SceneDocument.h"
 #include "ui/TransferFunctionEditorModel.h"
 #include "ui/ViewportWidget.h"
@@ -99,6 +102,57 @@ TEST_F(AppTest, AnEditChangesTheImageRegeneratesOnlyThatMaterialAndUndoRestoresI
     const test::ImageDiff back = compare(undone, before);
     EXPECT_EQ(back.maxChannel, 0) << "undo restores the previous image exactly";
     if (back.maxChannel) test::saveForFailure(QStringLiteral("undo"), undone, before);
+}
+
+TEST_F(AppTest, TheFileMenuSavesAndReopensProjectsAndAsksBeforeLosingChanges) {
+    ProjectController* projects = window_->projects();
+    ASSERT_NE(projects, nullptr);
+    int asked = 0;
+    ProjectController::SaveChoice answer = ProjectController::SaveChoice::Cancel;
+    projects->setSavePrompt([&](const QString&) {
+        ++asked;
+        return answer;
+    });
+    // An edit marks the window modified; quitting asks, and Cancel keeps the window open.
+    window_->editorModel()->editMaterial(0, QStringLiteral("Change opacity"), 0,
+                                         [](Material& m) { m.opacity *= 0.5f; });
+    EXPECT_TRUE(window_->isWindowModified());
+    EXPECT_FALSE(window_->close());
+    EXPECT_EQ(asked, 1);
+    EXPECT_TRUE(window_->isVisible());
+    const float edited = doc()->scene().materials[0].opacity;
+
+    // Save, as File > Save As does once the name is chosen: the title names the file.
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("edited.diaphane"));
+    ASSERT_TRUE(projects->saveTo(file));
+    EXPECT_FALSE(window_->isWindowModified());
+    EXPECT_TRUE(window_->windowTitle().contains(QStringLiteral("edited.diaphane")))
+        << window_->windowTitle().toStdString();
+
+    // Opening another project (the way the command line, drag and drop and Open Recent do)
+    // replaces the scene; the saved one brings the edit back.
+    QSignalSpy opened(projects, &ProjectController::opened);
+    window_->openAny(
+        QStringLiteral(DIAPHANE_SOURCE_DIR "/resources/examples/head-templates.diaphane"));
+    ASSERT_TRUE(test::waitFor([&] { return opened.count() == 1; }));
+    EXPECT_EQ(asked, 1) << "nothing unsaved, nothing asked";
+    EXPECT_TRUE(window_->windowTitle().contains(QStringLiteral("head-templates.diaphane")));
+    EXPECT_NE(doc()->scene().materials[0].opacity, edited);
+    window_->openAny(file);
+    ASSERT_TRUE(test::waitFor([&] { return opened.count() == 2; }));
+    EXPECT_EQ(doc()->scene().materials[0].opacity, edited);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+
+    // With changes, opening asks too; Discard goes on.
+    window_->editorModel()->editMaterial(0, QStringLiteral("Change opacity"), 0,
+                                         [](Material& m) { m.opacity = 0.9f; });
+    answer = ProjectController::SaveChoice::Discard;
+    window_->openAny(file);
+    EXPECT_EQ(asked, 2);
+    ASSERT_TRUE(test::waitFor([&] { return opened.count() == 3; }));
+    EXPECT_EQ(doc()->scene().materials[0].opacity, edited);
+    EXPECT_EQ(QFileInfo(projects->currentFile()), QFileInfo(file));
 }
 
 TEST_F(AppTest, StandardViewsTurnTheCameraAndTheMarker) {

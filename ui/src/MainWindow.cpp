@@ -23,9 +23,11 @@
 #include "ui/CropClipPanel.h"
 #include "ui/DataInfoPanel.h"
 #include "ui/DemoScene.h"
+#include "ui/ExportController.h"
 #include "ui/LightingPanel.h"
 #include "ui/MaterialPanel.h"
 #include "ui/OpenController.h"
+#include "ui/ProjectController.h"
 #include "ui/RecentFiles.h"
 #include "ui/ScatteringPanel.h"
 #include "ui/SceneDocument.h"
@@ -69,6 +71,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     cropClipPanel_ = new CropClipPanel(document_);
     dataInfoPanel_ = new DataInfoPanel(document_);
     opener_ = new OpenController(document_, this);
+    projects_ = new ProjectController(document_, opener_, this);
+    exporter_ = new ExportController(document_, viewport_, this);
 
     createDocks();
     createMenus();
@@ -85,6 +89,21 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     });
     connect(document_, &SceneDocument::sceneReplaced, this, &MainWindow::updateTitle);
     connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(projects_, &ProjectController::currentFileChanged, this, &MainWindow::updateTitle);
+    connect(projects_, &ProjectController::opened, this, [this](const QString& file) {
+        RecentFiles::add(file);
+        rebuildRecentMenu();
+        updateTitle();
+    });
+    connect(projects_, &ProjectController::saved, this, [this](const QString& file) {
+        RecentFiles::add(file);
+        rebuildRecentMenu();
+        statusBar()->showMessage(tr("Saved %1").arg(file), 5000);
+    });
+    connect(exporter_, &ExportController::finished, this,
+            [this](bool ok, bool, const QString& file, const QString&) {
+                if (ok) statusBar()->showMessage(tr("Exported %1").arg(file), 5000);
+            });
     updateTitle();
 
     resize(1280, 860);
@@ -134,21 +153,45 @@ void MainWindow::createDocks() {
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* openDicom = file->addAction(tr("Open &DICOM Folder..."), opener_,
-                                         &OpenController::openDicomFolderDialog);
+    // Every action that replaces the scene asks to save unsaved changes first.
+    auto guarded = [this](auto action) {
+        return [this, action] {
+            if (confirmDiscard()) action();
+        };
+    };
+    QAction* newProject =
+        file->addAction(tr("&New Project (Demo)"), projects_, &ProjectController::newProject);
+    newProject->setShortcut(QKeySequence::New);
+    QAction* openProject =
+        file->addAction(tr("Open &Project..."), projects_, &ProjectController::openProjectDialog);
+    openProject->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
+    file->addSeparator();
+    QAction* openDicom = file->addAction(tr("Open &DICOM Folder..."), this,
+                                         guarded([this] { opener_->openDicomFolderDialog(); }));
     openDicom->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     QAction* openFile =
-        file->addAction(tr("&Open File..."), opener_, &OpenController::openFileDialog);
+        file->addAction(tr("&Open File..."), this, guarded([this] { opener_->openFileDialog(); }));
     openFile->setShortcut(QKeySequence::Open);
-    file->addAction(tr("Open &Colour Slice Stack..."), opener_,
-                    &OpenController::openSliceStackDialog);
+    file->addAction(tr("Open &Colour Slice Stack..."), this,
+                    guarded([this] { opener_->openSliceStackDialog(); }));
     file->addAction(tr("Open &Label Volume..."), opener_, &OpenController::openLabelVolumeDialog);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
     file->addSeparator();
-    file->addAction(tr("Show the &Demo"), opener_, &OpenController::openDemo);
-    QAction* shot = file->addAction(tr("Save &Screenshot..."), this, &MainWindow::saveScreenshot);
-    shot->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+    QAction* save = file->addAction(tr("&Save Project"), projects_, &ProjectController::save);
+    save->setShortcut(QKeySequence::Save);
+    QAction* saveAs =
+        file->addAction(tr("Save Project &As..."), projects_, &ProjectController::saveAs);
+    saveAs->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+    file->addSeparator();
+    QAction* shot = file->addAction(tr("Export &Screenshot..."), exporter_,
+                                    &ExportController::screenshotDialog);
+    shot->setShortcut(QKeySequence(tr("Ctrl+E")));
+    QAction* movie =
+        file->addAction(tr("Export &Movie..."), exporter_, &ExportController::movieDialog);
+    movie->setShortcut(QKeySequence(tr("Ctrl+Shift+E")));
+    file->addSeparator();
+    file->addAction(tr("Show the &Demo"), this, guarded([this] { opener_->openDemo(); }));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -253,7 +296,7 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
     const QStringList entries = RecentFiles::entries();
     for (const QString& path : entries) {
-        recentMenu_->addAction(path, opener_, [this, path] { opener_->openPath(path); });
+        recentMenu_->addAction(path, this, [this, path] { openAny(path); });
     }
     if (entries.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
     recentMenu_->addSeparator();
@@ -264,17 +307,22 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::updateTitle() {
-    const QString title = document_->info().title;
-    setWindowTitle(title.isEmpty() ? tr("Diaphane") : tr("%1 - Diaphane").arg(title));
+    // "[*]" shows the unsaved-changes mark where the platform draws one.
+    const QString project = projects_ ? projects_->currentFile() : QString();
+    QString title = project.isEmpty() ? document_->info().title : QFileInfo(project).fileName();
+    title = title.isEmpty() ? tr("Diaphane") : tr("%1[*] - Diaphane").arg(title);
+    setWindowTitle(title);
+    setWindowModified(projects_ && projects_->isModified());
 }
 
-void MainWindow::saveScreenshot() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Save screenshot"),
-                                                      RecentFiles::lastFolder(), tr("PNG (*.png)"));
-    if (file.isEmpty()) return;
-    if (!viewport_->grabFramebuffer().save(file, "PNG")) {
-        QMessageBox::warning(this, tr("Screenshot"), tr("Could not write %1.").arg(file));
+bool MainWindow::confirmDiscard() { return !projects_->busy() && projects_->maybeSave(); }
+
+void MainWindow::openAny(const QString& path) {
+    if (path.endsWith(QStringLiteral(".diaphane"), Qt::CaseInsensitive)) {
+        projects_->openProject(path);  // asks to save unsaved changes itself
+        return;
     }
+    if (confirmDiscard()) opener_->openPath(path);
 }
 
 void MainWindow::showMouseHelp() {
@@ -297,6 +345,11 @@ void MainWindow::showMouseHelp() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    // Unsaved changes: Save, Discard or Cancel (which keeps the window open).
+    if (exporter_->busy() || !confirmDiscard()) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
@@ -312,7 +365,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     const auto urls = event->mimeData()->urls();
     if (urls.isEmpty() || !urls.front().isLocalFile()) return;
     event->acceptProposedAction();
-    opener_->openPath(urls.front().toLocalFile());
+    openAny(urls.front().toLocalFile());
 }
 
 }  // namespace diaphane::ui

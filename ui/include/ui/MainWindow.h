@@ -15,9 +15,11 @@ namespace diaphane::ui {
 
 class CropClipPanel;
 class DataInfoPanel;
+class ExportController;
 class LightingPanel;
 class MaterialPanel;
 class OpenController;
+class ProjectController;
 class ScatteringPanel;
 class SceneDocument;
 class TransferFunctionEditorModel;
@@ -46,6 +48,12 @@ public:
     CropClipPanel* cropClipPanel() const { return cropClipPanel_; }
     DataInfoPanel* dataInfoPanel() const { return dataInfoPanel_; }
     OpenController* opener() const { return opener_; }
+    ProjectController* projects() const { return projects_; }
+    ExportController* exporter() const { return exporter_; }
+    /// Opens what path holds: a .diaphane project through ProjectController (asking to save
+    /// unsaved changes), anything else through OpenController. The command line, drag and
+    /// drop and the recent-files menu come here.
+    void openAny(const QString& path);
     /// Status bar texts: which renderer draws, the last frame, the last template update.
     QString rendererStatus() const;
     QString frameStatus() const;
@@ -62,7 +70,8 @@ private:
     void createStatusBar();
     void rebuildRecentMenu();
     void updateTitle();
-    void saveScreenshot();
+    /// Runs an open action after asking to save unsaved changes (false: the user cancelled).
+    bool confirmDiscard();
     void showMouseHelp();
 
     SceneDocument* document_;
@@ -75,6 +84,8 @@ private:
     CropClipPanel* cropClipPanel_;
     DataInfoPanel* dataInfoPanel_;
     OpenController* opener_;
+    ProjectController* projects_;
+    ExportController* exporter_;
     QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QLabel* rendererLabel_;
