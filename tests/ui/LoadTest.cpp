@@ -70,6 +70,8 @@ TEST_F(LoadTest, ARealDicomFolderShowsTheChest) {
     EXPECT_TRUE(window_->dataInfoPanel()->text().contains(QStringLiteral("512 x 512 x 48")));
     EXPECT_TRUE(window_->windowTitle().contains(QStringLiteral("lidc_idri_0314_ct_subset")));
     EXPECT_EQ(RecentFiles::entries().value(0), QFileInfo(folder).absoluteFilePath());
+    EXPECT_TRUE(!opener->progressDialog() || !opener->progressDialog()->isVisible())
+        << "the progress dialog goes away when the load is done";
 
     ASSERT_TRUE(test::waitForViewport(window_->viewport(), 300000));
     const QImage shown = test::viewportImage(window_->viewport());

@@ -198,7 +198,10 @@ void ExportController::done() {
     const Outcome r = watcher_->result();
     watcher_->deleteLater();
     watcher_ = nullptr;
-    if (progress_) progress_->reset();
+    if (progress_) {
+        progress_->reset();
+        progress_->hide();  // autoClose is off (a cancel must not close it early)
+    }
     if (!r.ok && !r.cancelled) {
         if (error_) error_->close();
         error_ = new QMessageBox(QMessageBox::Critical, tr("Export failed"),

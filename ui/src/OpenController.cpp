@@ -167,7 +167,10 @@ void OpenController::labelsFinished() {
 }
 
 void OpenController::endJob() {
-    if (progress_) progress_->reset();
+    if (progress_) {
+        progress_->reset();
+        progress_->hide();  // autoClose is off (a cancel must not close it early)
+    }
     if (job_) job_->deleteLater();
     job_ = nullptr;
     emit busyChanged(false);

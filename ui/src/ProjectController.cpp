@@ -325,7 +325,10 @@ void ProjectController::finishLoad() {
     const LoadResult r = watcher_->result();
     watcher_->deleteLater();
     watcher_ = nullptr;
-    if (progress_) progress_->reset();
+    if (progress_) {
+        progress_->reset();
+        progress_->hide();  // autoClose is off (a cancel must not close it early)
+    }
     if (r.cancelled) return;
     if (!r.ok) {
         showError(r.subject, r.reason, tr("open"));
