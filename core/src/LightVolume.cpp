@@ -102,6 +102,16 @@ glm::vec3 LightVolume::factor(glm::vec3 voxel, int light) const {
     return weight > 0.0f ? sum / weight : glm::vec3(1.0f);
 }
 
+std::vector<glm::vec4> LightVolume::premultipliedFactors(int light) const {
+    std::vector<glm::vec4> out(valid_.size(), glm::vec4(0.0f));
+    if (!built_ || light < 0 || light >= lights_) return out;
+    const std::size_t offset = std::size_t(light) * valid_.size();
+    for (std::size_t i = 0; i < valid_.size(); ++i) {
+        if (valid_[i]) out[i] = glm::vec4(factor_[offset + i], 1.0f);
+    }
+    return out;
+}
+
 void LightVolume::buildTransmittance(const Classification& classification,
                                      const Lighting& lighting) {
     transmittance_.clear();
@@ -287,6 +297,7 @@ LightVolumeStats LightVolume::build(const Classification& classification,
     stats.evaluated = evaluate(classification, *templates, lighting, settings, {}, threads);
     templates_ = std::move(templates);
     built_ = true;
+    ++generation_;
     stats.milliseconds = msSince(start);
     return stats;
 }
@@ -341,7 +352,10 @@ LightVolumeStats LightVolume::update(const Classification& before, const Classif
     LightVolumeStats stats;
     stats.cells = cells;
     const bool any = std::find(dirty.begin(), dirty.end(), 1) != dirty.end();
-    if (any) stats.evaluated = evaluate(after, *templates, lighting, settings, dirty, threads);
+    if (any) {
+        stats.evaluated = evaluate(after, *templates, lighting, settings, dirty, threads);
+        ++generation_;
+    }
     templates_ = std::move(templates);
     stats.milliseconds = msSince(start);
     return stats;

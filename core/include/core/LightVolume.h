@@ -50,6 +50,13 @@ public:
 
     /// F at a full-resolution voxel coordinate for light `light` (1 where nothing was evaluated).
     glm::vec3 factor(glm::vec3 voxel, int light) const;
+    /// Light `light`'s cells (x fastest, then y, z) for a filtering texture unit: rgb = F x v,
+    /// a = v, with v = 1 for a cell that holds material and 0 otherwise. A trilinear fetch at
+    /// cell coordinates followed by rgb / a (1 where a = 0) is factor(): the weights of the
+    /// evaluated cells alone, renormalized.
+    std::vector<glm::vec4> premultipliedFactors(int light) const;
+    /// Lights the estimate holds (0 before build()).
+    int lightCount() const { return lights_; }
     /// The global-shadow transmittance grid of a light (null without globalShadow).
     const TransmittanceGrid* transmittance(int light) const;
 
@@ -58,6 +65,9 @@ public:
     /// Memory of the cached estimate (and transmittance grids), bytes.
     std::size_t bytes() const;
     bool valid() const { return built_; }
+    /// Counts the changes of the estimate: build() and every update() that re-evaluated cells
+    /// add one (a renderer re-uploads a copy only when it moved).
+    std::uint64_t generation() const { return generation_; }
 
 private:
     glm::vec3 cellCentre(glm::ivec3 c) const;
@@ -81,6 +91,7 @@ private:
     glm::ivec3 dims_{0};
     int lights_ = 0;
     bool built_ = false;
+    std::uint64_t generation_ = 0;
     std::vector<glm::vec3> factor_;    ///< light-major, then cell
     std::vector<std::uint8_t> valid_;  ///< cell holds visible material
     std::vector<TransmittanceGrid> transmittance_;
