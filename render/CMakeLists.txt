@@ -16,6 +16,7 @@ set(DIAPHANE_SHADER_FILES
     empty_space.glsl
     frame.glsl
     fullscreen.vert
+    light_volume.glsl
     lights.glsl
     phong.glsl
     present.frag
@@ -25,6 +26,7 @@ set(DIAPHANE_SHADER_FILES
     raycast_phong.frag
     raycast_shadow.frag
     raycast_templates.frag
+    raycast_templates_cached.frag
     raycast_unlit.frag
     shade.glsl
     shadow.glsl
@@ -60,6 +62,7 @@ add_library(diaphane_render STATIC
     src/GlTexture.cpp
     src/GlVertexArray.cpp
     src/GpuClassification.cpp
+    src/GpuLightVolume.cpp
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp
     src/GpuTemplates.cpp

@@ -45,6 +45,7 @@ if(TARGET diaphane_render)
         render/ClassificationTableTest.cpp
         render/ErrorTest.cpp
         render/GlTestSupport.cpp
+        render/GpuLightVolumeTest.cpp
         render/GpuVsCpuTest.cpp
         render/LifetimeTest.cpp
         render/PresentTest.cpp

@@ -1,5 +1,7 @@
 #include "render/GpuPrograms.h"
 
+#include <algorithm>
+
 #include "render/GpuError.h"
 
 namespace diaphane::render {
@@ -10,6 +12,7 @@ const std::vector<GpuProgramSpec>& GpuPrograms::specs() {
         {"raycast_phong", {"fullscreen.vert", "raycast_phong.frag"}},
         {"raycast_shadow", {"fullscreen.vert", "raycast_shadow.frag"}},
         {"raycast_templates", {"fullscreen.vert", "raycast_templates.frag"}},
+        {"raycast_templates_cached", {"fullscreen.vert", "raycast_templates_cached.frag"}},
         {"present", {"fullscreen.vert", "present.frag"}},
         {"block_ranges", {"block_ranges.comp"}},
         {"block_visibility", {"block_visibility.comp"}},
@@ -18,7 +21,9 @@ const std::vector<GpuProgramSpec>& GpuPrograms::specs() {
 }
 
 std::string GpuPrograms::raycastName(Method method) {
-    return "raycast_" + std::string(methodName(method));
+    std::string name = "raycast_" + std::string(methodName(method));
+    std::replace(name.begin(), name.end(), '-', '_');  // templates-cached
+    return name;
 }
 
 const GlProgram& GpuPrograms::get(const std::string& name) {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/Error.h"
+#include "core/LightVolume.h"
 #include "core/TemplateLibrary.h"
 #include "render/GlBuffer.h"
 #include "render/GlDebugLog.h"
@@ -19,6 +20,7 @@
 #include "render/GlVertexArray.h"
 #include "render/GpuClassification.h"
 #include "render/GpuError.h"
+#include "render/GpuLightVolume.h"
 #include "render/GpuPrograms.h"
 #include "render/GpuTemplates.h"
 #include "render/GpuVolume.h"
@@ -97,11 +99,24 @@ struct GpuRayCaster::Impl {
     Histogram histogram;  // for which materials need templates, as CpuRayCaster
     TemplateLibrary templateLibrary;
     TemplateLibrary::UpdateStats templateUpdate;
+    Lighting lighting;
     GpuUploadCounts uploads;
+    // templates-cached: core's LightVolume, computed on the CPU from a float view of the volume
+    // (made on first use), as CpuRayCaster keeps it: a camera move recomputes nothing, a light
+    // change rebuilds, a classification edit re-evaluates only the cells it reaches.
+    std::unique_ptr<VolumeSampler> sampler;
+    std::unique_ptr<LightVolume> lightVolume;
+    Classification lightVolumeClassification;  // what lightVolume was computed with
+    RenderSettings lightVolumeSettings;
+    bool lightVolumeLightingCurrent = false;
+    std::uint64_t lightVolumeChanges = 0;   // content changes of lightVolume, rebuilds included
+    std::uint64_t lightVolumeUploaded = 0;  // lightVolumeChanges when it was last uploaded
+    std::uint64_t lightVolumeEvaluations = 0;
     GpuPrograms programs;
     std::optional<GpuVolume> gpuVolume;
     std::optional<GpuClassification> gpuClassification;
     std::optional<GpuTemplates> gpuTemplates;
+    GpuLightVolume gpuLightVolume;
     GlBuffer frameUniforms;
     GlBuffer lightingUniforms;
     GlBuffer statsBuffer;
@@ -119,6 +134,48 @@ struct GpuRayCaster::Impl {
     int workPerPass = kUnlimitedWork;
     RenderQuality lastQuality = RenderQuality::Full;
     int debugErrorsSeen = 0;
+
+    bool lightVolumeMatches(const RenderSettings& s) const {
+        if (!lightVolume || !lightVolumeLightingCurrent) return false;
+        LightVolumeOptions want = s.lightVolume;
+        want.downsample = std::max(1, want.downsample);
+        const RenderSettings& o = lightVolumeSettings;
+        return lightVolume->options() == want && o.thinPartMultiple == s.thinPartMultiple &&
+               o.packedTemplates == s.packedTemplates &&
+               o.templateBoundaries == s.templateBoundaries &&
+               o.multipleScattering == s.multipleScattering;
+    }
+
+    // Brings the light volume up to date (CpuRayCaster::bringUpToDate) and uploads it when its
+    // content changed since the last upload.
+    void updateLightVolume(const RenderSettings& s) {
+        LightVolumeStats stats;
+        if (lightVolumeMatches(s)) {
+            const std::uint64_t before = lightVolume->generation();
+            stats = lightVolume->update(lightVolumeClassification, classification,
+                                        templateLibrary.current(), lighting, s, s.threads);
+            if (lightVolume->generation() != before) ++lightVolumeChanges;
+        } else {
+            if (!sampler) sampler = std::make_unique<VolumeSampler>(*volume);
+            LightVolumeOptions options = s.lightVolume;
+            options.downsample = std::max(1, options.downsample);
+            lightVolume = std::make_unique<LightVolume>(*sampler, volume->voxelFromWorld(),
+                                                        referenceStep, options);
+            stats = lightVolume->build(classification, templateLibrary.current(), lighting, s,
+                                       s.threads);
+            lightVolumeSettings = s;
+            lightVolumeLightingCurrent = true;
+            ++lightVolumeChanges;
+        }
+        lightVolumeClassification = classification;
+        lightVolumeEvaluations += stats.evaluated;
+        if (lightVolumeChanges != lightVolumeUploaded) {
+            uploads.lightVolumeBytes += gpuLightVolume.upload(*lightVolume);
+            ++uploads.lightVolumeUploads;
+            lightVolumeUploaded = lightVolumeChanges;
+            checkErrors("uploading the light volume");
+        }
+    }
 
     // Throws when GL reported an error since the last check: a frame made with an error is
     // never returned (STYLE.md, Errors).
@@ -277,6 +334,10 @@ void GpuRayCaster::setLighting(const Lighting& lighting) {
         throw Error("the GPU renderer takes at most " + std::to_string(kMaxLights) +
                     " lights; the scene has " + std::to_string(lighting.lights.size()));
     }
+    if (!(lighting == impl_->lighting)) {
+        impl_->lighting = lighting;
+        impl_->lightVolumeLightingCurrent = false;
+    }
     LightingBlock block;
     block.ambient = glm::vec4(lighting.ambient, 0.0f);
     block.lightCount = glm::ivec4(int(lighting.lights.size()), 0, 0, 0);
@@ -337,6 +398,10 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
     m.gpuVolume->bind();
     m.gpuClassification->bind();
     if (settings.method == Method::Templates) m.gpuTemplates->bind(settings);
+    if (settings.method == Method::TemplatesCached) {
+        m.updateLightVolume(settings);
+        m.gpuLightVolume.bind(program.id());
+    }
     glBindImageTexture(binding::kRayColorImage, target.rayColor.id(), 0, GL_FALSE, 0, GL_READ_WRITE,
                        GL_RGBA32F);
     glBindImageTexture(binding::kRayCursorImage, target.rayCursor.id(), 0, GL_FALSE, 0,
@@ -448,18 +513,21 @@ const TemplateLibrary::UpdateStats& GpuRayCaster::lastTemplateUpdate() const {
     return impl_->templateUpdate;
 }
 
+std::uint64_t GpuRayCaster::lightVolumeEvaluations() const { return impl_->lightVolumeEvaluations; }
+
 std::size_t GpuRayCaster::templatePackedBytes() const { return impl_->gpuTemplates->packedBytes(); }
 
 bool gpuRendersMethod(Method method) {
     return method == Method::Unlit || method == Method::Phong || method == Method::Shadow ||
-           method == Method::Templates;
+           method == Method::Templates || method == Method::TemplatesCached;
 }
 
 std::size_t GpuRayCaster::gpuBytes() const {
     const Impl& m = *impl_;
     std::size_t n = m.gpuVolume->gpuBytes() + m.gpuClassification->gpuBytes() +
-                    m.gpuTemplates->gpuBytes() + m.frameUniforms.byteCount() +
-                    m.lightingUniforms.byteCount() + m.statsBuffer.byteCount();
+                    m.gpuTemplates->gpuBytes() + m.gpuLightVolume.gpuBytes() +
+                    m.frameUniforms.byteCount() + m.lightingUniforms.byteCount() +
+                    m.statsBuffer.byteCount();
     for (const Impl::Target* t : {&m.fullTarget, &m.previewTarget}) {
         if (!t->frame) continue;
         n += t->frame.color().byteCount() + t->rayColor.byteCount() + t->rayCursor.byteCount();

@@ -227,6 +227,15 @@ TEST_F(ShadersOnContext, BlocksAndBindingsMatchTheCppSide) {
     EXPECT_EQ(stride("uMaterials[0].scaleMm"), int(sizeof(GpuMaterialEntry)));
     EXPECT_EQ(stride("uTemplates[0].photonCount"), int(sizeof(GpuTemplateEntry)));
     EXPECT_EQ(samplerUnit(t, "uMaterialTable"), binding::kMaterialTable);
+
+    // The templates-cached program: one light-volume sampler per light from kLightVolume on,
+    // and the downsample uniform where GpuLightVolume sets it.
+    const GlProgram& cached = programs.get("raycast_templates_cached");
+    EXPECT_EQ(samplerUnit(cached, "uLightVolume[0]"), binding::kLightVolume);
+    const std::string last = "uLightVolume[" + std::to_string(kMaxLights - 1) + "]";
+    EXPECT_EQ(samplerUnit(cached, last.c_str()), binding::kLightVolume + kMaxLights - 1);
+    EXPECT_EQ(glGetUniformLocation(cached.id(), "uLightVolumeDownsample"),
+              binding::kLightVolumeDownsampleLocation);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ public:
     /// All programs: raycast_<method> for each GPU method, present, block_ranges and
     /// block_visibility.
     static const std::vector<GpuProgramSpec>& specs();
-    /// The program's name for a ray-casting method ("raycast_phong").
+    /// The program's name for a ray-casting method ("raycast_phong", "raycast_templates_cached").
     static std::string raycastName(Method method);
 
     /// The linked program, compiled now when it is not yet; throws GpuError for an unknown name

@@ -56,6 +56,10 @@ struct GpuUploadCounts {
     int blockVisibilityBuilds = 0;  ///< visibility passes (one per classification)
     int templateUploads = 0;        ///< template photon buffers written
     std::size_t templateBytes = 0;
+    /// templates-cached: light-volume textures written (all lights count once). A camera move
+    /// adds none; a light change, or an edit that changes cells of the light volume, adds one.
+    int lightVolumeUploads = 0;
+    std::size_t lightVolumeBytes = 0;
 };
 
 /// Counts of one frame, as RayCastStats on the CPU (costly atomics: for tests).
@@ -67,8 +71,8 @@ struct GpuFrameStats {
     int workPerPass = 0;            ///< the budget they ran with, 0 = unlimited
 };
 
-/// The methods GpuRayCaster renders: unlit, phong, shadow and templates (path tracing and the
-/// light-volume cache stay on the CPU).
+/// The methods GpuRayCaster renders: unlit, phong, shadow, templates and templates-cached (whose
+/// light volume core's LightVolume computes on the CPU; path tracing stays on the CPU).
 bool gpuRendersMethod(Method method);
 
 /// Benchmark timings of N frames, each finished with glFinish.
@@ -132,6 +136,9 @@ public:
     const TemplateLibrary& templateLibrary() const;
     /// What the last setClassification did to the templates.
     const TemplateLibrary::UpdateStats& lastTemplateUpdate() const;
+    /// templates-cached: light-volume cells evaluated (on the CPU) so far, as
+    /// CpuRayCaster::lightVolumeEvaluations.
+    std::uint64_t lightVolumeEvaluations() const;
     /// Bytes of the packed photons on the GPU (4 per photon, METHOD.md §2).
     std::size_t templatePackedBytes() const;
     /// GPU memory the renderer holds (textures and buffers), bytes.

@@ -32,6 +32,8 @@ inline constexpr int kOpticsTable = 2;
 inline constexpr int kMaterialTable = 3;
 inline constexpr int kBlockVisible = 4;
 inline constexpr int kVisibleCount = 5;
+/// templates-cached: light i's light volume on unit kLightVolume + i (kMaxLights units).
+inline constexpr int kLightVolume = 6;
 // Image units: the compute passes' grids, the ray state kept between passes.
 inline constexpr int kBlockRangesImage = 0;
 inline constexpr int kBlockVisibleImage = 1;
@@ -41,6 +43,8 @@ inline constexpr int kRayCursorImage = 3;
 inline constexpr int kPassLocation = 0;
 inline constexpr int kWorkBudgetLocation = 1;
 inline constexpr int kSentinelTripsLocation = 2;
+// templates-cached (light_volume.glsl): voxels per light-volume cell along each axis.
+inline constexpr int kLightVolumeDownsampleLocation = 3;
 }  // namespace binding
 
 struct FrameBlock {  // frame.glsl
