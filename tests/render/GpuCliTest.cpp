@@ -65,6 +65,34 @@ TEST(GpuCli, RendersOnTheGpuLikeTheCpu) {
     EXPECT_LE(largestDifference(a, b), 1);
 }
 
+// templates-cached on the GPU: the light volume from core's LightVolume, at each resolution and
+// without global shadow, rendered on the GPU (no CPU fallback) and matching the CPU's PNG.
+TEST(GpuCli, RendersTemplatesCachedOnTheGpu) {
+    const std::string dir = diaphane::test::makeTempDir("diaphane-gpu-cli");
+    const std::string scene =
+        "render --phantom head --method templates-cached --size 40x40 --resolution 40";
+    for (const char* options : {"", " --light-volume-resolution quarter --no-global-shadow"}) {
+        const std::string args = scene + options;
+        const Result gpu = run("", args + " --gpu --out " + dir + "/cached-gpu.png");
+        ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
+        if (gpu.output.find("GPU renderer unavailable") != std::string::npos) {
+            GTEST_SKIP() << "no OpenGL 4.5 context here: " << gpu.output;
+        }
+        EXPECT_NE(gpu.output.find("with templates-cached on the GPU ("), std::string::npos)
+            << gpu.output;
+        EXPECT_EQ(gpu.output.find("rendering on the CPU"), std::string::npos) << gpu.output;
+        const Result cpu = run("", args + " --out " + dir + "/cached-cpu.png");
+        ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+        const diaphane::Rgba8Image a = diaphane::readPng(dir + "/cached-gpu.png");
+        const diaphane::Rgba8Image b = diaphane::readPng(dir + "/cached-cpu.png");
+        ASSERT_EQ(a.width, 40);
+        ASSERT_EQ(a.height, 40);
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        // The half-float light volume moves a pixel by at most about 2e-3 linear: one 8-bit level.
+        EXPECT_LE(largestDifference(a, b), 1) << options;
+    }
+}
+
 TEST(GpuCli, FallsBackToTheCpuWithOneLineWhenThereIsNo45Context) {
     const std::string dir = diaphane::test::makeTempDir("diaphane-gpu-cli");
     // Mesa then refuses every 4.5 context, as an old driver would.
