@@ -187,10 +187,16 @@ TEST_F(AppTest, DraggingInTheViewOrbitsWithPreviewsThenRefines) {
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, c + QPoint(30, 0));
     EXPECT_NEAR(doc()->scene().camera.azimuthDeg, azimuth - 30 * 0.4, 1e-9);
     ASSERT_TRUE(test::waitForViewport(viewport()));
-    bool sawPreview = false;
-    for (const auto& args : frames) sawPreview |= args.at(0).value<RenderedFrame>().preview;
+    bool sawPreview = false, previewsCached = true;
+    for (const auto& args : frames) {
+        const RenderedFrame f = args.at(0).value<RenderedFrame>();
+        sawPreview |= f.preview;
+        if (f.preview) previewsCached &= f.method == Method::TemplatesCached;
+    }
     EXPECT_TRUE(sawPreview) << "a preview while dragging";
+    EXPECT_TRUE(previewsCached) << "camera-move previews read the light volume";
     EXPECT_FALSE(viewport()->lastFrame().preview) << "full quality when idle";
+    EXPECT_EQ(viewport()->lastFrame().method, Method::Templates) << "and per-sample templates";
     EXPECT_EQ(viewport()->lastFrame().size, QSize(kW, kH));
     EXPECT_EQ(doc()->undoStack()->count(), 0) << "navigation is not an undoable edit";
 }

@@ -265,17 +265,30 @@ void ViewportWidget::requestCpuFrame(bool preview) {
     r.settings = document_->renderSettings();
     r.tone = document_->toneMapping();
     r.preview = preview;
+    r.volumeSerial = document_->volumeSerial();
+    r.classificationSerial = document_->classificationSerial();
+    r.lightingSerial = document_->lightingSerial();
     if (preview) {
         r.width = std::max(16, int(full.width() * kPreviewScale));
         r.height = std::max(16, int(full.height() * kPreviewScale));
         r.settings.stepFactor *= 2.0;
+        // A camera move (light and materials as in the last full frame): the template estimate
+        // does not depend on the camera, so the preview reads it from a light volume that the
+        // whole drag shares. A light drag or an edit keeps per-sample templates, which cost
+        // nothing up front.
+        if (r.settings.method == Method::Templates && haveFullFrame_ &&
+            r.lightingSerial == fullLightingSerial_ &&
+            r.classificationSerial == fullClassificationSerial_) {
+            r.settings.method = Method::TemplatesCached;
+            r.settings.lightVolume.downsample = kPreviewLightVolumeDownsample;
+        }
     } else {
         r.width = full.width();
         r.height = full.height();
+        fullLightingSerial_ = r.lightingSerial;
+        fullClassificationSerial_ = r.classificationSerial;
+        haveFullFrame_ = true;
     }
-    r.volumeSerial = document_->volumeSerial();
-    r.classificationSerial = document_->classificationSerial();
-    r.lightingSerial = document_->lightingSerial();
     lastRequestId_ = r.id;
     lastRequestPreview_ = preview;
     if (!preview) stateDirty_ = false;

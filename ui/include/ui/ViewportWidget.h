@@ -21,6 +21,7 @@
 #include <QImage>
 #include <QTimer>
 #include <QWidget>
+#include <cstdint>
 #include <memory>
 
 #include "ui/CropClipInteractor.h"
@@ -43,6 +44,8 @@ public:
     static constexpr int kSettleMs = 150;
     /// Preview frames: this fraction of the full resolution along each axis.
     static constexpr double kPreviewScale = 1.0 / 3.0;
+    /// The light volume's resolution (per axis) for previews of camera moves with templates.
+    static constexpr int kPreviewLightVolumeDownsample = 4;
 
     enum class Backend { None, Gpu, Cpu };
     /// Auto: the GPU renderer on a hardware OpenGL 4.5 context; Always: also on a software
@@ -151,6 +154,12 @@ private:
     quint64 nextRequestId_ = 1;
     quint64 lastRequestId_ = 0;
     bool lastRequestPreview_ = false;
+    // The light and classification of the last full-quality CPU frame: previews of camera moves
+    // under them read templates-cached's light volume, built once, instead of per-sample
+    // templates (issue 10: a camera move never recomputes lighting).
+    std::uint64_t fullLightingSerial_ = 0;
+    std::uint64_t fullClassificationSerial_ = 0;
+    bool haveFullFrame_ = false;
     QImage cpuImage_;
     RenderedFrame lastFrame_;
     bool stateDirty_ = true;  // the document changed since the last full frame was requested
