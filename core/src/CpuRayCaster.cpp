@@ -50,6 +50,8 @@ void CpuRayCaster::setClassification(const TransferFunction& tf,
     classification_ = Classification(tf, materials, volume_->valueRange(), referenceStep_);
     blockVisible_ = blocks_.visibility(classification_);
     templateUpdate_ = templates_.update(materials, histogram_, tf);
+    std::lock_guard<std::mutex> lock(lightMutex_);
+    ++classificationSerial_;
 }
 
 bool CpuRayCaster::clip(glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) const {
@@ -261,7 +263,13 @@ bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s,
 LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings& s,
                                              int downsample) const {
     LightVolumeStats stats;
-    if (cacheMatches(c, s, downsample)) {
+    const bool matches = cacheMatches(c, s, downsample);
+    if (matches && c.classificationSerial == classificationSerial_) {
+        // A camera move: same light, options and classification, nothing to look at.
+        stats.cells = std::uint64_t(c.volume->dims().x) * c.volume->dims().y * c.volume->dims().z;
+        return stats;
+    }
+    if (matches) {
         // Same light and options: only a classification edit can have changed anything.
         stats = c.volume->update(c.classification, classification_, templates_.current(), lighting_,
                                  s, s.threads);
@@ -275,6 +283,7 @@ LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings
         c.lightingCurrent = true;
     }
     c.classification = classification_;
+    c.classificationSerial = classificationSerial_;
     lightEvaluations_ += stats.evaluated;
     return stats;
 }

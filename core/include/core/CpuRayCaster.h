@@ -102,12 +102,17 @@ private:
         Classification classification;  ///< what volume's estimate was computed with
         RenderSettings settings;
         bool lightingCurrent = false;
+        /// classificationSerial_ when the estimate was last brought up to date.
+        std::uint64_t classificationSerial = ~std::uint64_t(0);
     };
     bool cacheMatches(const LightCache& c, const RenderSettings& s, int downsample) const;
     LightVolumeStats bringUpToDate(LightCache& c, const RenderSettings& s, int downsample) const;
     mutable std::mutex lightMutex_;
     mutable LightCache fine_, coarse_;
     mutable std::uint64_t lightEvaluations_ = 0;
+    /// Counts setClassification calls: an unchanged serial means nothing to re-evaluate, so a
+    /// frame of templates-cached costs no scan of the volume.
+    std::uint64_t classificationSerial_ = 0;
     glm::dmat4 voxelFromWorld_{1.0};
     glm::dmat3 worldFromVoxelLinear_{1.0};
 };
