@@ -257,7 +257,8 @@ bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s,
     LightVolumeOptions want = s.lightVolume;
     want.downsample = downsample;
     return c.volume->options() == want && o.thinPartMultiple == s.thinPartMultiple &&
-           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries;
+           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries &&
+           o.multipleScattering == s.multipleScattering;
 }
 
 LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings& s,

@@ -92,6 +92,19 @@ TEST(LightVolume, AMaterialEditRecomputesOnlyWhatItReachesAndMatchesAFullRebuild
     EXPECT_TRUE(sameImage(incremental, fresh.render(s.camera, 24, 24, rs)));
 }
 
+TEST(LightVolume, ChangingARenderSettingItDependsOnRebuildsIt) {
+    // The multiple-scattering gain is baked into the cells: toggling it must not reuse them.
+    const Scene s = makePhantom("head", {true, 24});
+    RenderSettings rs = cachedSettings(2);
+    CpuRayCaster caster(s);
+    const Image with = caster.render(s.camera, 20, 20, rs);
+    rs.multipleScattering = false;
+    const Image without = caster.render(s.camera, 20, 20, rs);
+    EXPECT_FALSE(sameImage(with, without));
+    const CpuRayCaster fresh(s);
+    EXPECT_TRUE(sameImage(without, fresh.render(s.camera, 20, 20, rs)));
+}
+
 TEST(LightVolume, ATransferFunctionEditOutsideEveryMaterialRecomputesNothing) {
     Scene s = makePhantom("head", {false, 32});
     CpuRayCaster caster(s);
