@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QFile>
+#include <QSettings>
 #include <QStandardPaths>
 
 int main(int argc, char** argv) {
@@ -12,6 +14,13 @@ int main(int argc, char** argv) {
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("DiaphaneTest"));
-    QApplication::setApplicationName(QStringLiteral("project_gui_tests"));
-    return RUN_ALL_TESTS();
+    // One settings file per process: ctest runs test cases in parallel processes, and one
+    // case clearing the settings must not wipe another's saved layout or recent files.
+    QApplication::setApplicationName(
+        QStringLiteral("project_gui_tests-%1").arg(QCoreApplication::applicationPid()));
+    const int rc = RUN_ALL_TESTS();
+    const QString file = QSettings().fileName();
+    QSettings().clear();
+    QFile::remove(file);
+    return rc;
 }

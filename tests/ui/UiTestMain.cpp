@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QFile>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <cstdlib>
@@ -23,6 +25,13 @@ int main(int argc, char** argv) {
     QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("DiaphaneTest"));
-    QApplication::setApplicationName(QStringLiteral("ui_tests"));
-    return RUN_ALL_TESTS();
+    // One settings file per process: ctest runs test cases in parallel processes, and one
+    // case clearing the settings must not wipe another's saved layout or recent files.
+    QApplication::setApplicationName(
+        QStringLiteral("ui_tests-%1").arg(QCoreApplication::applicationPid()));
+    const int rc = RUN_ALL_TESTS();
+    const QString file = QSettings().fileName();
+    QSettings().clear();
+    QFile::remove(file);
+    return rc;
 }
