@@ -112,6 +112,10 @@ struct GpuRayCaster::Impl {
     std::uint64_t lightVolumeChanges = 0;   // content changes of lightVolume, rebuilds included
     std::uint64_t lightVolumeUploaded = 0;  // lightVolumeChanges when it was last uploaded
     std::uint64_t lightVolumeEvaluations = 0;
+    // Counts classification changes; lightVolume was brought up to date at
+    // lightVolumeClassificationSerial, so an equal serial (a camera move) needs no edit scan.
+    std::uint64_t classificationSerial = 0;
+    std::uint64_t lightVolumeClassificationSerial = ~std::uint64_t(0);
     GpuPrograms programs;
     std::optional<GpuVolume> gpuVolume;
     std::optional<GpuClassification> gpuClassification;
@@ -150,7 +154,12 @@ struct GpuRayCaster::Impl {
     // content changed since the last upload.
     void updateLightVolume(const RenderSettings& s) {
         LightVolumeStats stats;
-        if (lightVolumeMatches(s)) {
+        const bool matches = lightVolumeMatches(s);
+        if (matches && lightVolumeClassificationSerial == classificationSerial &&
+            lightVolumeChanges == lightVolumeUploaded) {
+            return;  // nothing changed since the last frame
+        }
+        if (matches) {
             const std::uint64_t before = lightVolume->generation();
             stats = lightVolume->update(lightVolumeClassification, classification,
                                         templateLibrary.current(), lighting, s, s.threads);
@@ -168,6 +177,7 @@ struct GpuRayCaster::Impl {
             ++lightVolumeChanges;
         }
         lightVolumeClassification = classification;
+        lightVolumeClassificationSerial = classificationSerial;
         lightVolumeEvaluations += stats.evaluated;
         if (lightVolumeChanges != lightVolumeUploaded) {
             uploads.lightVolumeBytes += gpuLightVolume.upload(*lightVolume);
@@ -315,6 +325,7 @@ void GpuRayCaster::setClassification(const TransferFunction& tf,
     Impl& m = *impl_;
     const glm::dvec2 range = m.volume->valueRange();
     m.classification = Classification(tf, materials, range, m.referenceStep);
+    ++m.classificationSerial;
     m.uploads.tableBytes += m.gpuClassification->upload(m.classification, range);
     ++m.uploads.tableUploads;
     m.gpuClassification->computeBlockVisibility(m.programs.get("block_visibility"), *m.gpuVolume);
