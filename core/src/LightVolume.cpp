@@ -232,6 +232,7 @@ std::uint64_t LightVolume::evaluate(const Classification& classification,
                             }
                         }
                 valid_[i] = bestSigma > 0.0f ? 1 : 0;
+                material_[i] = valid_[i] ? std::int16_t(bestOptics.material) : std::int16_t(-1);
                 for (int l = 0; l < lights_; ++l)
                     factor_[std::size_t(l) * cells + i] = glm::vec3(1);
                 if (!valid_[i]) continue;
@@ -257,8 +258,9 @@ std::uint64_t LightVolume::evaluate(const Classification& classification,
     return n;
 }
 
-int LightVolume::reachCells(const Classification& classification, const TemplateSet& templates,
-                            const RenderSettings& settings) const {
+std::vector<int> LightVolume::reachCells(const Classification& classification,
+                                         const TemplateSet& templates,
+                                         const RenderSettings& settings) const {
     const RenderSettings rs = settings;
     const TemplateEstimator estimator(sampler_, classification, templates, voxelFromWorld_,
                                       referenceStep_, rs);
@@ -270,16 +272,20 @@ int LightVolume::reachCells(const Classification& classification, const Template
     }
     const double refraction = nMin < 1e29f ? double(nMax) / nMin : 1.0;
     const double multiple = options_.globalShadow ? 1.0 : std::max(1.0f, settings.thinPartMultiple);
-    double reachMm = 0.0;
+    const glm::dvec3 sp = sampler_.spacing();
+    const double cellMm = options_.downsample * std::min({sp.x, sp.y, sp.z});
+    std::vector<int> reach(materials.size(), 1);  // 1: a cell's footprint and interpolation
     for (std::size_t m = 0; m < materials.size(); ++m) {
         const MaterialTemplates* t = templates.forMaterial(int(m));
         if (!t) continue;
-        reachMm = std::max(reachMm, double(estimator.templateScaleMm(int(m))) * t->largestExtent *
-                                        refraction * multiple);
+        const double reachMm =
+            double(estimator.templateScaleMm(int(m))) * t->largestExtent * refraction * multiple;
+        // Capped at the grid's size: a near-transparent material's mean free path can be metres.
+        const double cellsAway =
+            std::min(reachMm / cellMm, double(std::max({dims_.x, dims_.y, dims_.z})));
+        reach[m] = int(std::ceil(cellsAway)) + 1;
     }
-    const glm::dvec3 sp = sampler_.spacing();
-    const double cellMm = options_.downsample * std::min({sp.x, sp.y, sp.z});
-    return int(std::ceil(reachMm / cellMm)) + 1;  // + 1: a cell's footprint and interpolation
+    return reach;
 }
 
 LightVolumeStats LightVolume::build(const Classification& classification,
@@ -290,6 +296,7 @@ LightVolumeStats LightVolume::build(const Classification& classification,
     lights_ = int(lighting.lights.size());
     const std::size_t cells = std::size_t(dims_.x) * dims_.y * dims_.z;
     valid_.assign(cells, 0);
+    material_.assign(cells, -1);
     factor_.assign(cells * std::size_t(lights_), glm::vec3(1.0f));
     buildTransmittance(classification, lighting);
     LightVolumeStats stats;
@@ -346,9 +353,28 @@ LightVolumeStats LightVolume::update(const Classification& before, const Classif
             }
         }
     }
-    const int reach = std::max(reachCells(before, *templates_, settings),
-                               reachCells(after, *templates, settings));
-    const std::vector<std::uint8_t> dirty = dilate(changed, dims_, reach);
+    // A cell whose own voxels did not change keeps its material, and its estimate reads only
+    // within that material's template reach: it is dirty when a change lies within that reach.
+    // (A near-transparent material's templates reach far; a dense one's, a few cells.)
+    const std::vector<int> reachBefore = reachCells(before, *templates_, settings);
+    const std::vector<int> reachAfter = reachCells(after, *templates, settings);
+    std::vector<std::uint8_t> dirty = changed;
+    std::vector<int> radii;
+    for (std::size_t m = 0; m < reachAfter.size(); ++m) {
+        radii.push_back(std::max(reachAfter[m], m < reachBefore.size() ? reachBefore[m] : 1));
+    }
+    std::vector<int> distinct = radii;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    for (int r : distinct) {
+        const std::vector<std::uint8_t> near = dilate(changed, dims_, r);
+        for (std::size_t i = 0; i < cells; ++i) {
+            const int m = material_[i];
+            if (near[i] && m >= 0 && std::size_t(m) < radii.size() && radii[std::size_t(m)] == r) {
+                dirty[i] = 1;
+            }
+        }
+    }
     LightVolumeStats stats;
     stats.cells = cells;
     const bool any = std::find(dirty.begin(), dirty.end(), 1) != dirty.end();

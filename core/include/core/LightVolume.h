@@ -79,9 +79,10 @@ private:
     std::uint64_t evaluate(const Classification& classification, const TemplateSet& templates,
                            const Lighting& lighting, const RenderSettings& settings,
                            const std::vector<std::uint8_t>& which, int threads);
-    /// Template reach in cells: how far a change can influence other cells' estimates.
-    int reachCells(const Classification& classification, const TemplateSet& templates,
-                   const RenderSettings& settings) const;
+    /// Template reach in cells per material: how far from a change the estimate of a cell of
+    /// that material can be influenced (its templates' extent, refraction, the thin-part line).
+    std::vector<int> reachCells(const Classification& classification, const TemplateSet& templates,
+                                const RenderSettings& settings) const;
 
     const VolumeSampler& sampler_;
     glm::dmat4 voxelFromWorld_;
@@ -92,8 +93,9 @@ private:
     int lights_ = 0;
     bool built_ = false;
     std::uint64_t generation_ = 0;
-    std::vector<glm::vec3> factor_;    ///< light-major, then cell
-    std::vector<std::uint8_t> valid_;  ///< cell holds visible material
+    std::vector<glm::vec3> factor_;       ///< light-major, then cell
+    std::vector<std::uint8_t> valid_;     ///< cell holds visible material
+    std::vector<std::int16_t> material_;  ///< the material a cell was evaluated as (-1: none)
     std::vector<TransmittanceGrid> transmittance_;
     std::shared_ptr<const TemplateSet> templates_;
 };
