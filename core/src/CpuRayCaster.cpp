@@ -212,9 +212,19 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
     const TemplateEstimator* est = estimator ? &*estimator : nullptr;
     const LightVolume* lightVolume = nullptr;
     if (settings.method == Method::TemplatesCached) {
-        updateLightVolume(settings);
+        // The finest light volume that is current: after a light change, refineLightVolume()
+        // makes the coarse one current first, and frames use it until the fine one is built.
         std::lock_guard<std::mutex> lock(lightMutex_);
-        lightVolume = fine_.volume.get();
+        const int target = std::max(1, settings.lightVolume.downsample);
+        const int coarse = std::max(4, target);
+        if (coarse > target && !cacheMatches(fine_, settings, target) &&
+            cacheMatches(coarse_, settings, coarse)) {
+            bringUpToDate(coarse_, settings, coarse);
+            lightVolume = coarse_.volume.get();
+        } else {
+            bringUpToDate(fine_, settings, target);
+            lightVolume = fine_.volume.get();
+        }
     }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;

@@ -134,6 +134,18 @@ TEST(LightVolume, ALightChangeRebuildsCoarseFirst) {
     moved.lights[0].direction = glm::normalize(glm::dvec3(1.0, -1.0, 0.2));
     caster.setLighting(moved);
     EXPECT_FALSE(caster.refineLightVolume(rs));
+    // Between the two steps a frame shows the coarse level, and building nothing to do so.
+    const std::uint64_t beforeFrame = caster.lightVolumeEvaluations();
+    const Image coarseFrame = caster.render(s.camera, 16, 16, rs);
+    EXPECT_EQ(caster.lightVolumeEvaluations(), beforeFrame);
+    RenderSettings quarter = rs;
+    quarter.lightVolume.downsample = 4;
+    const CpuRayCaster atQuarter([&] {
+        Scene q = s;
+        q.lighting = moved;
+        return q;
+    }());
+    EXPECT_TRUE(sameImage(coarseFrame, atQuarter.render(s.camera, 16, 16, quarter)));
     EXPECT_TRUE(caster.refineLightVolume(rs));
     EXPECT_EQ(caster.lightVolumeEvaluations(), 2 * (coarse + fine));
 }

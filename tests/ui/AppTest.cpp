@@ -50,11 +50,11 @@ protected:
 TEST_F(AppTest, StartsOnTheDemoAndItsViewportShowsTheRenderersImage) {
     EXPECT_TRUE(window_->windowTitle().contains(QStringLiteral("Demo")))
         << window_->windowTitle().toStdString();
-    EXPECT_EQ(doc()->renderSettings().method, Method::Templates);
+    EXPECT_EQ(doc()->renderSettings().method, Method::TemplatesCached);
     EXPECT_TRUE(doc()->scene().volume->isColor());
     // Templates on a hardware GPU, else on the CPU reference; the status bar says which.
     const bool gpu = viewport()->backend() == ViewportWidget::Backend::Gpu;
-    EXPECT_EQ(gpu, !viewport()->softwareGl() && render::gpuRendersMethod(Method::Templates));
+    EXPECT_EQ(gpu, !viewport()->softwareGl() && render::gpuRendersMethod(Method::TemplatesCached));
     EXPECT_TRUE(window_->rendererStatus().contains(gpu ? QStringLiteral("GPU ray caster")
                                                        : QStringLiteral("CPU reference")))
         << window_->rendererStatus().toStdString();
@@ -155,6 +155,39 @@ TEST_F(AppTest, TheFileMenuSavesAndReopensProjectsAndAsksBeforeLosingChanges) {
     EXPECT_EQ(QFileInfo(projects->currentFile()), QFileInfo(file));
 }
 
+TEST_F(AppTest, ALightDragPreviewsPerSampleAndTheLightVolumeRefinesCoarseFirst) {
+    viewport()->setGpuPolicy(ViewportWidget::GpuPolicy::Never);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    QSignalSpy frames(viewport(), &ViewportWidget::frameShown);
+    const glm::dvec3 before = doc()->scene().lighting.lights.at(0).direction;
+    const QPoint c(kW / 2, kH / 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, Qt::ControlModifier, c);
+    for (int i = 1; i <= 5; ++i) {
+        QTest::mouseMove(viewport(), c + QPoint(6 * i, -3 * i));
+        QTest::qWait(20);
+    }
+    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::ControlModifier, c + QPoint(30, -15));
+    EXPECT_GT(glm::length(doc()->scene().lighting.lights.at(0).direction - before), 1e-3);
+    ASSERT_TRUE(test::waitForViewport(viewport()));
+    bool sawPreview = false, previewsPerSample = true, sawCoarse = false;
+    for (const auto& args : frames) {
+        const RenderedFrame f = args.at(0).value<RenderedFrame>();
+        if (f.preview) {
+            sawPreview = true;
+            previewsPerSample &= f.method == Method::Templates;
+        } else if (f.refining) {
+            sawCoarse |= f.method == Method::TemplatesCached;
+        }
+    }
+    EXPECT_TRUE(sawPreview);
+    EXPECT_TRUE(previewsPerSample) << "no light-volume rebuild per preview of a light drag";
+    EXPECT_TRUE(sawCoarse) << "a frame from the coarse light volume before the fine one";
+    EXPECT_FALSE(viewport()->lastFrame().refining);
+    EXPECT_EQ(viewport()->lastFrame().method, Method::TemplatesCached);
+    const QImage shown = test::viewportImage(viewport());
+    EXPECT_LE(compare(shown, test::cpuReference(*doc(), kW, kH)).maxChannel, 2);
+}
+
 TEST_F(AppTest, StandardViewsTurnTheCameraAndTheMarker) {
     // Shortcuts go to the active window (there is no window manager under Xvfb to activate it).
     window_->activateWindow();
@@ -196,7 +229,7 @@ TEST_F(AppTest, DraggingInTheViewOrbitsWithPreviewsThenRefines) {
     EXPECT_TRUE(sawPreview) << "a preview while dragging";
     EXPECT_TRUE(previewsCached) << "camera-move previews read the light volume";
     EXPECT_FALSE(viewport()->lastFrame().preview) << "full quality when idle";
-    EXPECT_EQ(viewport()->lastFrame().method, Method::Templates) << "and per-sample templates";
+    EXPECT_EQ(viewport()->lastFrame().method, Method::TemplatesCached);
     EXPECT_EQ(viewport()->lastFrame().size, QSize(kW, kH));
     EXPECT_EQ(doc()->undoStack()->count(), 0) << "navigation is not an undoable edit";
 }

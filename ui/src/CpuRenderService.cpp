@@ -164,11 +164,19 @@ void CpuRenderService::run() {
                 lightingSerial = req.lightingSerial;
                 frame.classificationMs = millisecondsSince(start);
 
+                // templates-cached after a light change: a frame from the coarse light volume
+                // first (a fraction of a second), then one from the requested resolution.
+                bool lightVolumeDone = true;
+                if (req.settings.method == Method::TemplatesCached && !req.preview) {
+                    lightVolumeDone = caster->refineLightVolume(req.settings);
+                }
                 const auto renderStart = std::chrono::steady_clock::now();
                 const Image image =
                     caster->render(req.scene.camera, req.width, req.height, req.settings);
                 frame.renderMs = millisecondsSince(renderStart);
                 frame.image = toQImage(image, req.tone);
+                frame.refining = !lightVolumeDone;
+                if (frame.refining) refining = req;
             }
             frame.size = frame.image.size();
         } catch (const std::exception& e) {

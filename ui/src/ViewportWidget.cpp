@@ -204,7 +204,7 @@ bool ViewportWidget::upToDate() const {
     if (backend_ == Backend::Gpu) return !gpuPreview_ && lastFrame_.error.isEmpty();
     if (backend_ == Backend::Cpu) {
         return lastFrame_.requestId == lastRequestId_ && !lastFrame_.preview &&
-               lastFrame_.error.isEmpty() && !lastFrame_.image.isNull();
+               !lastFrame_.refining && lastFrame_.error.isEmpty() && !lastFrame_.image.isNull();
     }
     return false;
 }
@@ -276,11 +276,15 @@ void ViewportWidget::requestCpuFrame(bool preview) {
         // does not depend on the camera, so the preview reads it from a light volume that the
         // whole drag shares. A light drag or an edit keeps per-sample templates, which cost
         // nothing up front.
-        if (r.settings.method == Method::Templates && haveFullFrame_ &&
-            r.lightingSerial == fullLightingSerial_ &&
-            r.classificationSerial == fullClassificationSerial_) {
+        const bool cameraMove = haveFullFrame_ && r.lightingSerial == fullLightingSerial_ &&
+                                r.classificationSerial == fullClassificationSerial_;
+        if (r.settings.method == Method::Templates && cameraMove) {
             r.settings.method = Method::TemplatesCached;
             r.settings.lightVolume.downsample = kPreviewLightVolumeDownsample;
+        } else if (r.settings.method == Method::TemplatesCached && !cameraMove) {
+            // Dragging the light or editing: rebuilding the light volume for every preview
+            // would cost seconds each; per-sample templates show the change at once.
+            r.settings.method = Method::Templates;
         }
     } else {
         r.width = full.width();
@@ -352,7 +356,22 @@ bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
         QElapsedTimer timer;
         timer.start();
         const bool preview = gpuPreview_;
-        gpu_->render(scene.camera, px.width(), px.height(), document_->renderSettings(),
+        RenderSettings settings = document_->renderSettings();
+        if (preview) {
+            // As for CPU frames: while the light or the materials change, previews use
+            // per-sample templates instead of rebuilding the light volume (on this thread).
+            const bool cameraMove = haveFullFrame_ &&
+                                    document_->lightingSerial() == fullLightingSerial_ &&
+                                    document_->classificationSerial() == fullClassificationSerial_;
+            if (settings.method == Method::TemplatesCached && !cameraMove) {
+                settings.method = Method::Templates;
+            }
+        } else {
+            fullLightingSerial_ = document_->lightingSerial();
+            fullClassificationSerial_ = document_->classificationSerial();
+            haveFullFrame_ = true;
+        }
+        gpu_->render(scene.camera, px.width(), px.height(), settings,
                      preview ? render::RenderQuality::Preview : render::RenderQuality::Full);
         gpu_->present(framebuffer, 0, 0, px.width(), px.height(), document_->toneMapping());
         QOpenGLFunctions* f = surface_->context()->functions();
@@ -364,7 +383,7 @@ bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
         RenderedFrame frame;
         frame.requestId = nextRequestId_++;
         frame.preview = preview;
-        frame.method = document_->renderSettings().method;
+        frame.method = settings.method;
         frame.camera = scene.camera;
         frame.renderMs = double(timer.nsecsElapsed()) / 1e6;
         frame.size = QSize(gpu_->frameWidth(), gpu_->frameHeight());

@@ -154,7 +154,7 @@ private:
     quint64 nextRequestId_ = 1;
     quint64 lastRequestId_ = 0;
     bool lastRequestPreview_ = false;
-    // The light and classification of the last full-quality CPU frame: previews of camera moves
+    // The light and classification of the last full-quality frame: previews of camera moves
     // under them read templates-cached's light volume, built once, instead of per-sample
     // templates (issue 10: a camera move never recomputes lighting).
     std::uint64_t fullLightingSerial_ = 0;
