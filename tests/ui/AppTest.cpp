@@ -52,9 +52,10 @@ TEST_F(AppTest, StartsOnTheDemoAndItsViewportShowsTheRenderersImage) {
         << window_->windowTitle().toStdString();
     EXPECT_EQ(doc()->renderSettings().method, Method::TemplatesCached);
     EXPECT_TRUE(doc()->scene().volume->isColor());
-    // Templates on a hardware GPU, else on the CPU reference; the status bar says which.
+    // The light volume is built on the render worker (off the UI thread), so the CPU reference
+    // draws it even with a hardware GPU; the status bar says which renderer draws and why.
     const bool gpu = viewport()->backend() == ViewportWidget::Backend::Gpu;
-    EXPECT_EQ(gpu, !viewport()->softwareGl() && render::gpuRendersMethod(Method::TemplatesCached));
+    EXPECT_FALSE(gpu);
     EXPECT_TRUE(window_->rendererStatus().contains(gpu ? QStringLiteral("GPU ray caster")
                                                        : QStringLiteral("CPU reference")))
         << window_->rendererStatus().toStdString();

@@ -183,6 +183,9 @@ QSize ViewportWidget::fullFrameSize() const {
 bool ViewportWidget::useGpuFor(Method method) const {
     if (!gpuUsable_ || policy_ == GpuPolicy::Never) return false;
     if (softwareGl_ && policy_ != GpuPolicy::Always) return false;
+    // templates-cached computes its light volume on the CPU. The GPU renderer would do that on
+    // this (the UI) thread after every light change or edit; the render worker does it off it.
+    if (method == Method::TemplatesCached && policy_ != GpuPolicy::Always) return false;
     return render::gpuRendersMethod(method);
 }
 
@@ -232,6 +235,10 @@ void ViewportWidget::scheduleFrame() {
             why = tr("OpenGL is a software rasteriser (%1), slower than this renderer and it "
                      "would block the window; --gpu uses it anyway")
                       .arg(gpuDescription_.section(QLatin1Char(','), 0, 0));
+        } else if (method == Method::TemplatesCached) {
+            why =
+                tr("templates-cached builds its light volume on a worker thread, off the UI "
+                   "thread; --gpu draws it on the GPU anyway");
         } else {
             why = tr("method '%1' is rendered on the CPU")
                       .arg(QString::fromUtf8(methodName(method).data(),
