@@ -1,6 +1,7 @@
 #include "core/Material.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace diaphane {
 
@@ -11,6 +12,20 @@ float Material::membership(double s) const {
     const double rise = std::clamp((s - (lower - half)) / edge, 0.0, 1.0);
     const double fall = std::clamp(((upper + half) - s) / edge, 0.0, 1.0);
     return float(std::min(rise, fall));
+}
+
+Material makeMaterial(std::string name, double lower, double upper, double edge, float opacity,
+                      glm::vec3 color, float albedo, float refractiveIndex) {
+    Material m;
+    m.name = std::move(name);
+    m.lower = lower;
+    m.upper = upper;
+    m.edge = edge;
+    m.opacity = opacity;
+    m.color = color;
+    m.albedo = albedo;
+    m.refractiveIndex = refractiveIndex;
+    return m;
 }
 
 }  // namespace diaphane

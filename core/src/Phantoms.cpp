@@ -164,20 +164,6 @@ Layout layoutFor(std::string_view name) {
     throw Error("unknown phantom '" + std::string(name) + "' (expected head, hand or slab)");
 }
 
-Material makeMaterial(std::string name, double lo, double hi, double edge, float opacity,
-                      glm::vec3 color, float albedo, float n) {
-    Material m;
-    m.name = std::move(name);
-    m.lower = lo;
-    m.upper = hi;
-    m.edge = edge;
-    m.opacity = opacity;
-    m.color = color;
-    m.albedo = albedo;
-    m.refractiveIndex = n;
-    return m;
-}
-
 std::vector<Material> defaultMaterials(std::string_view name, bool color) {
     std::vector<Material> m;
     if (name == "slab") {

@@ -8,20 +8,6 @@
 namespace diaphane {
 namespace {
 
-Material material(std::string name, double lo, double hi, double edge, float opacity,
-                  glm::vec3 color, float albedo, float n) {
-    Material m;
-    m.name = std::move(name);
-    m.lower = lo;
-    m.upper = hi;
-    m.edge = edge;
-    m.opacity = opacity;
-    m.color = color;
-    m.albedo = albedo;
-    m.refractiveIndex = n;
-    return m;
-}
-
 // The scalar below which a fraction q of the voxels lie.
 double percentile(const Histogram& h, double q) {
     std::uint64_t total = 0;
@@ -89,23 +75,24 @@ std::vector<Material> presetMaterials(std::string_view preset, const Volume& vol
     // Opacities are per reference step (the smallest voxel spacing, about 0.5-1 mm for CT), so
     // tissue that fills the body must be very faint to let bone show through.
     if (preset == "ct-bone") {
-        return {material("fat", -150, -50, 40, 0.002f, fat, 0.9f, 1.46f),
-                material("soft tissue", -50, 180, 40, 0.004f, soft, 0.9f, 1.38f),
-                material("bone", 250, 3100, 150, 0.7f, bone, 0.95f, 1.55f)};
+        return {makeMaterial("fat", -150, -50, 40, 0.002f, fat, 0.9f, 1.46f),
+                makeMaterial("soft tissue", -50, 180, 40, 0.004f, soft, 0.9f, 1.38f),
+                makeMaterial("bone", 250, 3100, 150, 0.7f, bone, 0.95f, 1.55f)};
     }
     if (preset == "ct-skin") {
-        return {material("skin", -400, 180, 100, 0.35f, skin, 0.9f, 1.40f),
-                material("bone", 250, 3100, 150, 0.9f, bone, 0.95f, 1.55f)};
+        return {makeMaterial("skin", -400, 180, 100, 0.35f, skin, 0.9f, 1.40f),
+                makeMaterial("bone", 250, 3100, 150, 0.9f, bone, 0.95f, 1.55f)};
     }
     if (preset == "ct-lung") {
-        return {material("lung", -900, -500, 100, 0.02f, glm::vec3(0.8f, 0.5f, 0.5f), 0.9f, 1.1f),
-                material("soft tissue", -50, 180, 40, 0.002f, soft, 0.9f, 1.38f),
-                material("bone", 250, 3100, 150, 0.5f, bone, 0.95f, 1.55f)};
+        return {
+            makeMaterial("lung", -900, -500, 100, 0.02f, glm::vec3(0.8f, 0.5f, 0.5f), 0.9f, 1.1f),
+            makeMaterial("soft tissue", -50, 180, 40, 0.002f, soft, 0.9f, 1.38f),
+            makeMaterial("bone", 250, 3100, 150, 0.5f, bone, 0.95f, 1.55f)};
     }
     if (preset == "color") {
         // Luminance of the data colour; masked background is black and falls below. Tints are
         // white so that the cryosection's own colours show.
-        return {material("tissue", 14, 255, 8, 0.3f, white, 0.9f, 1.40f)};
+        return {makeMaterial("tissue", 14, 255, 8, 0.3f, white, 0.9f, 1.40f)};
     }
     if (preset == "mr" || preset == "scalar") {
         const Histogram h = volume.histogram(512);
@@ -115,10 +102,10 @@ std::vector<Material> presetMaterials(std::string_view preset, const Volume& vol
         const double edge = 0.1 * (top - t);
         const double lower = t + 0.5 * edge, upper = top + edge;
         if (preset == "mr") {
-            return {material("tissue", lower, upper, edge, 0.08f, glm::vec3(0.85f, 0.8f, 0.75f),
-                             0.9f, 1.38f)};
+            return {makeMaterial("tissue", lower, upper, edge, 0.08f, glm::vec3(0.85f, 0.8f, 0.75f),
+                                 0.9f, 1.38f)};
         }
-        return {material("foreground", lower, upper, edge, 0.1f, white, 0.9f, 1.4f)};
+        return {makeMaterial("foreground", lower, upper, edge, 0.1f, white, 0.9f, 1.4f)};
     }
     throw Error("unknown preset '" + std::string(preset) + "'");
 }

@@ -43,19 +43,6 @@ int materialIndex(const Scene& scene, const std::string& name) {
 }
 
 #ifdef DIAPHANE_BENCH_CT
-Material ctMaterial(std::string name, double lo, double hi, double edge, float opacity,
-                    glm::vec3 color, float albedo, float n) {
-    Material m;
-    m.name = std::move(name);
-    m.lower = lo;
-    m.upper = hi;
-    m.edge = edge;
-    m.opacity = opacity;
-    m.color = color;
-    m.albedo = albedo;
-    m.refractiveIndex = n;
-    return m;
-}
 
 // Box-filters a volume toward cubic voxels with about maxDim along the largest extent (a 512^2
 // CT would make the reference take hours on two cores); the physical box stays the same.
@@ -94,9 +81,9 @@ std::shared_ptr<Volume> downsampled(const Volume& in, int maxDim) {
 // spacing after downsampling, about 2.5 mm): skin is the soft-tissue band next to air, muscle
 // faint so bone shows through, bone nearly opaque.
 std::vector<Material> boneMuscleSkin() {
-    return {ctMaterial("skin", -250, -20, 80, 0.25f, {0.9f, 0.7f, 0.6f}, 0.9f, 1.40f),
-            ctMaterial("muscle", 10, 120, 30, 0.04f, {0.8f, 0.35f, 0.3f}, 0.85f, 1.38f),
-            ctMaterial("bone", 250, 3000, 120, 0.8f, {0.95f, 0.92f, 0.85f}, 0.95f, 1.55f)};
+    return {makeMaterial("skin", -250, -20, 80, 0.25f, {0.9f, 0.7f, 0.6f}, 0.9f, 1.40f),
+            makeMaterial("muscle", 10, 120, 30, 0.04f, {0.8f, 0.35f, 0.3f}, 0.85f, 1.38f),
+            makeMaterial("bone", 250, 3000, 120, 0.8f, {0.95f, 0.92f, 0.85f}, 0.95f, 1.55f)};
 }
 #endif
 

@@ -35,4 +35,9 @@ struct Material {
     bool operator==(const Material&) const = default;
 };
 
+/// A material band with default templates: the one way presets, phantoms and the benchmark
+/// spell their materials.
+Material makeMaterial(std::string name, double lower, double upper, double edge, float opacity,
+                      glm::vec3 color, float albedo, float refractiveIndex);
+
 }  // namespace diaphane
