@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
+#include "core/Parallel.h"
 #include "core/TemplateGenerator.h"
 
 namespace diaphane {
@@ -65,21 +67,43 @@ std::uint64_t materialKey(const Material& m) {
     return h;
 }
 
-std::shared_ptr<const MaterialTemplates> generate(const Material& m, std::uint64_t key) {
+// Generates the templates of several materials at once: every (material, template) pair is one
+// job, spread over the cores. Each template depends only on its parameters, so the result is the
+// same for any thread count.
+std::vector<std::shared_ptr<const MaterialTemplates>> generate(
+    const std::vector<const Material*>& materials, const std::vector<std::uint64_t>& keys) {
     const auto start = std::chrono::steady_clock::now();
-    auto out = std::make_shared<MaterialTemplates>();
-    out->key = key;
-    const int count = std::max(m.templates.count, 1);
-    for (int i = 0; i < count; ++i) {
-        out->templates.push_back(generateTemplate(templateParams(m, i)));
-        out->packed.push_back(packTemplate(out->templates.back()));
-        for (const Photon& p : out->templates.back().photons) {
-            out->largestExtent = std::max(out->largestExtent, glm::length(p.offset));
-        }
+    std::vector<std::shared_ptr<MaterialTemplates>> out(materials.size());
+    std::vector<std::pair<std::size_t, int>> jobs;
+    for (std::size_t k = 0; k < materials.size(); ++k) {
+        out[k] = std::make_shared<MaterialTemplates>();
+        out[k]->key = keys[k];
+        const int count = std::max(materials[k]->templates.count, 1);
+        out[k]->templates.resize(std::size_t(count));
+        out[k]->packed.resize(std::size_t(count));
+        for (int i = 0; i < count; ++i) jobs.emplace_back(k, i);
     }
-    out->generationMs =
+    parallelFor(int(jobs.size()), 0, [&](int j) {
+        const auto [k, i] = jobs[std::size_t(j)];
+        ScatterTemplate t = generateTemplate(templateParams(*materials[k], i));
+        out[k]->packed[std::size_t(i)] = packTemplate(t);
+        out[k]->templates[std::size_t(i)] = std::move(t);
+    });
+    const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return out;
+    std::vector<std::shared_ptr<const MaterialTemplates>> done;
+    for (auto& m : out) {
+        for (const ScatterTemplate& t : m->templates) {
+            for (const Photon& p : t.photons) {
+                m->largestExtent = std::max(m->largestExtent, glm::length(p.offset));
+            }
+        }
+        // The batch's time, shared out by template count.
+        m->generationMs =
+            jobs.empty() ? 0.0 : ms * double(m->templates.size()) / double(jobs.size());
+        done.push_back(std::move(m));
+    }
+    return done;
 }
 
 }  // namespace
@@ -92,6 +116,8 @@ TemplateLibrary::UpdateStats TemplateLibrary::update(const std::vector<Material>
     auto next = std::make_shared<TemplateSet>();
     next->perMaterial.resize(materials.size());
     UpdateStats stats;
+    std::vector<const Material*> toGenerate;
+    std::vector<std::uint64_t> keys;
     for (std::size_t i = 0; i < materials.size(); ++i) {
         const Material& m = materials[i];
         if (!materialNeedsTemplates(m, histogram, tf)) {
@@ -108,9 +134,14 @@ TemplateLibrary::UpdateStats TemplateLibrary::update(const std::vector<Material>
             next->perMaterial[i] = found;
             stats.reused.push_back(int(i));
         } else {
-            next->perMaterial[i] = generate(m, key);
+            toGenerate.push_back(&m);
+            keys.push_back(key);
             stats.regenerated.push_back(int(i));
         }
+    }
+    const auto generated = generate(toGenerate, keys);
+    for (std::size_t k = 0; k < generated.size(); ++k) {
+        next->perMaterial[std::size_t(stats.regenerated[k])] = generated[k];
     }
     stats.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

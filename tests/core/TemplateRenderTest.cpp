@@ -8,6 +8,8 @@
 
 #include "core/CpuRayCaster.h"
 #include "core/Phantoms.h"
+#include "core/TemplateGenerator.h"
+#include "core/TemplateLibrary.h"
 #include "support/TestSupport.h"
 
 namespace diaphane {
@@ -225,6 +227,22 @@ TEST(TemplateLibrary, GeneratesOnlyForPresentVisibleMaterialsAndOnlyWhatChanged)
     EXPECT_EQ(set->templateCount(), 4u * 8u);
     std::printf("4 materials x 8 templates generated in %.3f ms, %zu bytes packed\n",
                 stats.milliseconds, set->packedBytes());
+    // Generated in parallel, yet each template is exactly what its parameters give alone.
+    for (int m = 0; m < 4; ++m) {
+        const MaterialTemplates* mt = set->forMaterial(m);
+        ASSERT_NE(mt, nullptr);
+        ASSERT_EQ(mt->templates.size(), 8u);
+        for (int i = 0; i < 8; ++i) {
+            const ScatterTemplate alone =
+                generateTemplate(templateParams(s.materials[std::size_t(m)], i));
+            ASSERT_EQ(mt->templates[std::size_t(i)].photons.size(), alone.photons.size());
+            for (std::size_t k = 0; k < alone.photons.size(); ++k) {
+                EXPECT_EQ(mt->templates[std::size_t(i)].photons[k].energy, alone.photons[k].energy);
+                EXPECT_EQ(mt->templates[std::size_t(i)].photons[k].offset, alone.photons[k].offset);
+            }
+            EXPECT_EQ(mt->packed[std::size_t(i)].bytes(), packTemplate(alone).bytes());
+        }
+    }
 
     // Edit one material's albedo: only it regenerates; the others are the same objects.
     s.materials[2].albedo = 0.5f;
