@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
 #include <vector>
 
 namespace diaphane {
@@ -64,29 +64,40 @@ struct Cell {
     glm::dvec3 weighted{0.0};  // energy-weighted position sum
 };
 
-struct KeyHash {
-    std::size_t operator()(const std::array<int, 3>& k) const {
-        return std::size_t(k[0]) * 73856093u ^ std::size_t(k[1]) * 19349663u ^
-               std::size_t(k[2]) * 83492791u;
-    }
-};
+std::uint32_t hashKey(const std::array<int, 3>& k) {
+    std::uint32_t h = std::uint32_t(k[0]) * 73856093u ^ std::uint32_t(k[1]) * 19349663u ^
+                      std::uint32_t(k[2]) * 83492791u;
+    h ^= h >> 15;
+    h *= 0x2c1b3c6dU;
+    h ^= h >> 12;
+    return h;
+}
 
 class Deposits {
 public:
-    Deposits(double grid, int maxCells) : grid_(grid > 0.0 ? grid : 1e-3), maxCells_(maxCells) {}
+    // An open-addressing table at most half full (a template has at most maxCells cells): no
+    // allocation per cell, which dominated generation with a node-based map.
+    Deposits(double grid, int maxCells) : grid_(grid > 0.0 ? grid : 1e-3), maxCells_(maxCells) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * std::size_t(std::max(maxCells, 1))) capacity *= 2;
+        slots_.assign(capacity, -1);
+        cells_.reserve(std::size_t(std::min(maxCells, 1024)));
+    }
 
     // False when the photon cap refused a new cell.
     bool add(glm::dvec3 p, double e) {
         const std::array<int, 3> key = {int(std::floor(p.x / grid_ + 0.5)),
                                         int(std::floor(p.y / grid_ + 0.5)),
                                         int(std::floor(p.z / grid_ + 0.5))};
-        auto it = index_.find(key);
-        if (it == index_.end()) {
+        const std::size_t mask = slots_.size() - 1;
+        std::size_t s = hashKey(key) & mask;
+        while (slots_[s] >= 0 && cells_[std::size_t(slots_[s])].key != key) s = (s + 1) & mask;
+        if (slots_[s] < 0) {
             if (int(cells_.size()) >= maxCells_) return false;
-            it = index_.emplace(key, cells_.size()).first;
+            slots_[s] = int(cells_.size());
             cells_.push_back({key, 0.0, glm::dvec3(0.0)});
         }
-        Cell& c = cells_[it->second];
+        Cell& c = cells_[std::size_t(slots_[s])];
         c.energy += e;
         c.weighted += e * p;
         return true;
@@ -115,7 +126,7 @@ private:
     double grid_;
     int maxCells_;
     std::vector<Cell> cells_;
-    std::unordered_map<std::array<int, 3>, std::size_t, KeyHash> index_;
+    std::vector<int> slots_;  ///< index into cells_, -1 when empty
 };
 
 }  // namespace
