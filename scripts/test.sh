@@ -20,7 +20,9 @@ fi
 # The file readers under libFuzzer (clang, AddressSanitizer + UBSan): DICOM, NRRD and slice
 # stacks, each for a bounded time from a generated seed corpus (plus Debian's pydicom files for
 # DICOM). A crash, leak, sanitizer report or non-diaphane::Error exception fails the run and
-# leaves the input in build-fuzz/artifacts/.
+# leaves the input in build-fuzz/artifacts/. A single allocation may exceed the 2 GB RSS limit:
+# DCMTK reserves an element's declared length before it finds the file too short (untouched
+# memory; tests/io/data/fuzz-dicom-huge-element.dcm), so only real memory use fails the run.
 if [ "${DIAPHANE_SKIP_FUZZ:-0}" != "1" ]; then
     fuzz_flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
     cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIAPHANE_FUZZ=ON \
@@ -38,7 +40,8 @@ if [ "${DIAPHANE_SKIP_FUZZ:-0}" != "1" ]; then
         if [ "$target" = dicom ] && [ -d "$pydicom" ]; then extra+=("$pydicom"); fi
         ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
             "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="${DIAPHANE_FUZZ_SECONDS:-60}" \
-            -rss_limit_mb=2048 -max_len=262144 -timeout=20 -print_final_stats=1 \
+            -rss_limit_mb=2048 -malloc_limit_mb=8192 -max_len=262144 -timeout=20 \
+            -print_final_stats=1 \
             -artifact_prefix="build-fuzz/artifacts/$target-" \
             "$corpus" "build-fuzz/seeds/$target" "${extra[@]}" 2>&1 | tail -n 25
     done

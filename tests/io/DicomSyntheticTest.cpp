@@ -225,3 +225,38 @@ TEST_F(SyntheticDicom, DuplicatesAndSeveralSeries) {
 
 }  // namespace
 }  // namespace diaphane::test
+
+namespace diaphane::io {
+namespace {
+
+// Inputs the fuzzers found, kept so the fix stays: each fails with an Error naming the file.
+TEST(FuzzRegression, ParserExceptionsBecomeErrorsNamingTheFile) {
+    const std::string file = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-out-of-range.dcm";
+    ASSERT_TRUE(std::filesystem::exists(file));
+    LoadRequest r;
+    r.path = file;
+    try {
+        (void)loadVolume(r);
+        FAIL() << "a damaged file loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("fuzz-dicom-out-of-range.dcm"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW((void)scanSeries(r), Error);
+    // A folder holding it fails the same way, after scanning every file.
+    const std::string dir = test::makeTempDir("fuzz-regression");
+    std::filesystem::copy_file(file, dir + "/broken.dcm");
+    LoadRequest folder;
+    folder.path = dir;
+    EXPECT_THROW((void)loadVolume(folder), Error);
+    std::filesystem::remove_all(dir);
+
+    // A 4.6 KB file with an element that declares 3.5 GB: DCMTK reserves the declared length
+    // (never touched), then reports the short stream; we say so, naming the file.
+    LoadRequest huge;
+    huge.path = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-huge-element.dcm";
+    EXPECT_THROW((void)loadVolume(huge), Error);
+}
+
+}  // namespace
+}  // namespace diaphane::io

@@ -21,6 +21,10 @@
 namespace diaphane::io {
 namespace {
 
+std::string unreadable(const std::string& file, const std::exception& e) {
+    return Error(file, std::string("damaged DICOM file (") + e.what() + ")").what();
+}
+
 constexpr std::size_t kMaxFiles = 200000;
 
 struct Scan {
@@ -63,6 +67,12 @@ Scan scan(LoadContext& ctx) {
                 throw;
             } catch (const Error& e) {
                 errors[std::size_t(i)] = e.what();
+            } catch (const std::bad_alloc&) {
+                throw;
+            } catch (const std::exception& e) {
+                // Anything the parser itself throws on a damaged file (seen by fuzzing: a
+                // std::out_of_range) makes that file unreadable, not the whole folder.
+                errors[std::size_t(i)] = unreadable(f, e);
             }
         } else if (!folder) {
             // A single file must be DICOM; say why it is not.
@@ -70,6 +80,10 @@ Scan scan(LoadContext& ctx) {
                 headers[std::size_t(i)] = readDicomHeader(f);
             } catch (const Error& e) {
                 errors[std::size_t(i)] = e.what();
+            } catch (const std::bad_alloc&) {
+                throw;
+            } catch (const std::exception& e) {
+                errors[std::size_t(i)] = unreadable(f, e);
             }
         }
         ctx.progress.step();

@@ -182,6 +182,11 @@ LoadedVolume loadVolumeWith(const LoadRequest& request, SampleFilter filter) {
         throw Error(subjectOf(r), "out of memory (lower the memory budget to downsample)");
     } catch (const std::length_error&) {
         throw Error(subjectOf(r), "out of memory (lower the memory budget to downsample)");
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        // A reader library's own exception on damaged input: still an error naming the file.
+        throw Error(subjectOf(r), std::string("could not be read (") + e.what() + ")");
     }
 }
 
@@ -189,7 +194,9 @@ LoadedVolume loadVolume(const LoadRequest& request) {
     return loadVolumeWith(request, SampleFilter::Box);
 }
 
-std::vector<SeriesInfo> scanSeries(const LoadRequest& request) {
+namespace {
+
+std::vector<SeriesInfo> scanSeriesUnguarded(const LoadRequest& request) {
     VolumeFormat format;
     const LoadRequest r = resolve(request, format);
     Progress progress(r.progress, subjectOf(r));
@@ -217,6 +224,20 @@ std::vector<SeriesInfo> scanSeries(const LoadRequest& request) {
     s.direction = v.volume->direction();
     s.notes = v.metadata.warnings;
     return {s};
+}
+
+}  // namespace
+
+std::vector<SeriesInfo> scanSeries(const LoadRequest& request) {
+    try {
+        return scanSeriesUnguarded(request);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw Error(request.path, "out of memory");
+    } catch (const std::exception& e) {
+        throw Error(request.path, std::string("could not be read (") + e.what() + ")");
+    }
 }
 
 glm::dmat3 directionFromAxisCodes(std::string_view codes) {
