@@ -12,34 +12,35 @@
 namespace {
 
 void printUsage(FILE* to) {
-    std::fprintf(to,
-                 "usage: diaphane-cli COMMAND [OPTIONS]\n"
-                 "  --version                 print the version\n"
-                 "  render  --phantom NAME [--color] --size WxH --out FILE.png\n"
-                 "          --method unlit|phong|shadow|templates|templates-cached|pathtrace\n"
-                 "          [--threads N] [--azimuth DEG] [--elevation DEG]\n"
-                 "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
-                 "          [--gpu]  on the GPU (OpenGL 4.5, headless EGL), else the CPU\n"
-                 "          [--light-dir X,Y,Z] [--ambient A]\n"
-                 "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
-                 "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
-                 "          [--no-boundaries]\n"
-                 "          templates-cached: [--light-volume-resolution full|half|quarter]\n"
-                 "          [--no-global-shadow]\n"
-                 "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
-                 "  render  PATH --out FILE.png [--series UID] [--spacing X,Y,Z] [--labels FILE]\n"
-                 "          [--label-table FILE] [--preset NAME] [--mask-background] (see README)\n"
-                 "  render  --project FILE.diaphane --out FILE.png [--size WxH] [--threads N]\n"
-                 "  movie   --project FILE.diaphane --turntable --out FILE.mp4|FOLDER\n"
-                 "          [--frames N | --duration SEC] [--size WxH] [--fps F] [--crf Q]\n"
-                 "          [--azimuth-sweep DEG] [--elevation-swing DEG] [--threads N]\n"
-                 "  info    --phantom NAME [--color] [--json] | info PATH [--json] [--series UID]\n"
-                 "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
-                 "          [--refractive-index N] [--merge-grid G] [--json]\n"
-                 "  bench   [--quick|--full] --out DIR [--cache DIR] [--threads N] [--data DIR]\n"
-                 "          [--no-vtk] [--no-gpu] [--no-data]  (VTK rows need X: xvfb-run -a)\n"
-                 "          [--scenes head,head-colour,hand-colour,lidc-ct] [--no-scaling]\n"
-                 "          [--size N] [--resolution N] [--max-spp N] [--frames N]\n");
+    std::fprintf(
+        to,
+        "usage: diaphane-cli COMMAND [OPTIONS]\n"
+        "  --version                 print the version\n"
+        "  render  --phantom NAME [--color] --size WxH --out FILE.png\n"
+        "          --method unlit|phong|shadow|templates|templates-cached|pathtrace\n"
+        "          [--threads N] [--azimuth DEG] [--elevation DEG]\n"
+        "          [--step F] [--exposure E] [--resolution N] [--no-jitter]\n"
+        "          [--gpu]  on the GPU (OpenGL 4.5, headless EGL), else the CPU\n"
+        "          [--light-dir X,Y,Z] [--ambient A]\n"
+        "          templates: [--thin-part K] [--early-photon T] [--templates-per-sample N]\n"
+        "          [--template-count N] [--initial-lights N] [--threshold T] [--packed]\n"
+        "          [--no-boundaries]\n"
+        "          templates-cached: [--light-volume-resolution full|half|quarter]\n"
+        "          [--no-global-shadow]\n"
+        "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
+        "  render  PATH --out FILE.png [--series UID] [--spacing X,Y,Z] [--labels FILE]\n"
+        "          [--label-table FILE] [--preset NAME] [--mask-background] (see README)\n"
+        "  render  --project FILE.diaphane --out FILE.png [--size WxH] [--threads N]\n"
+        "  movie   --project FILE.diaphane --turntable --out FILE.mp4|FOLDER\n"
+        "          [--frames N | --duration SEC] [--size WxH] [--fps F] [--crf Q]\n"
+        "          [--azimuth-sweep DEG] [--elevation-swing DEG] [--threads N]\n"
+        "  info    --phantom NAME [--color] [--json] | info PATH [--json] [--series UID]\n"
+        "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
+        "          [--refractive-index N] [--merge-grid G] [--json]\n"
+        "  bench   [--quick|--full] --out DIR [--cache DIR] [--threads N] [--data DIR]\n"
+        "          [--no-vtk] [--no-gpu] [--no-data]  (VTK rows need X: xvfb-run -a)\n"
+        "          [--scenes head,head-colour,hand-colour,lidc-ct] [--no-scaling]\n"
+        "          [--size N] [--resolution N] [--max-spp N] [--frames N]\n");
 }
 
 }  // namespace
