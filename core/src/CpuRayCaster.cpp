@@ -262,13 +262,7 @@ void CpuRayCaster::setLighting(const Lighting& lighting) {
 
 bool CpuRayCaster::cacheMatches(const LightCache& c, const RenderSettings& s,
                                 int downsample) const {
-    if (!c.volume || !c.lightingCurrent) return false;
-    const RenderSettings& o = c.settings;
-    LightVolumeOptions want = s.lightVolume;
-    want.downsample = downsample;
-    return c.volume->options() == want && o.thinPartMultiple == s.thinPartMultiple &&
-           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries &&
-           o.multipleScattering == s.multipleScattering;
+    return c.volume && c.lightingCurrent && c.volume->matches(s, downsample);
 }
 
 LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings& s,
@@ -290,7 +284,6 @@ LightVolumeStats CpuRayCaster::bringUpToDate(LightCache& c, const RenderSettings
         c.volume =
             std::make_unique<LightVolume>(sampler_, voxelFromWorld_, referenceStep_, options);
         stats = c.volume->build(classification_, templates_.current(), lighting_, s, s.threads);
-        c.settings = s;
         c.lightingCurrent = true;
     }
     c.classification = classification_;

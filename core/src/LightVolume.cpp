@@ -288,6 +288,16 @@ std::vector<int> LightVolume::reachCells(const Classification& classification,
     return reach;
 }
 
+bool LightVolume::matches(const RenderSettings& s, int downsample) const {
+    if (!built_) return false;
+    LightVolumeOptions want = s.lightVolume;
+    want.downsample = downsample;
+    const RenderSettings& o = builtWith_;
+    return options_ == want && o.thinPartMultiple == s.thinPartMultiple &&
+           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries &&
+           o.multipleScattering == s.multipleScattering;
+}
+
 LightVolumeStats LightVolume::build(const Classification& classification,
                                     std::shared_ptr<const TemplateSet> templates,
                                     const Lighting& lighting, const RenderSettings& settings,
@@ -303,6 +313,7 @@ LightVolumeStats LightVolume::build(const Classification& classification,
     stats.cells = cells;
     stats.evaluated = evaluate(classification, *templates, lighting, settings, {}, threads);
     templates_ = std::move(templates);
+    builtWith_ = settings;
     built_ = true;
     ++generation_;
     stats.milliseconds = msSince(start);

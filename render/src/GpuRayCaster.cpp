@@ -107,7 +107,6 @@ struct GpuRayCaster::Impl {
     std::unique_ptr<VolumeSampler> sampler;
     std::unique_ptr<LightVolume> lightVolume;
     Classification lightVolumeClassification;  // what lightVolume was computed with
-    RenderSettings lightVolumeSettings;
     bool lightVolumeLightingCurrent = false;
     std::uint64_t lightVolumeChanges = 0;   // content changes of lightVolume, rebuilds included
     std::uint64_t lightVolumeUploaded = 0;  // lightVolumeChanges when it was last uploaded
@@ -140,14 +139,8 @@ struct GpuRayCaster::Impl {
     int debugErrorsSeen = 0;
 
     bool lightVolumeMatches(const RenderSettings& s) const {
-        if (!lightVolume || !lightVolumeLightingCurrent) return false;
-        LightVolumeOptions want = s.lightVolume;
-        want.downsample = std::max(1, want.downsample);
-        const RenderSettings& o = lightVolumeSettings;
-        return lightVolume->options() == want && o.thinPartMultiple == s.thinPartMultiple &&
-               o.packedTemplates == s.packedTemplates &&
-               o.templateBoundaries == s.templateBoundaries &&
-               o.multipleScattering == s.multipleScattering;
+        return lightVolume && lightVolumeLightingCurrent &&
+               lightVolume->matches(s, std::max(1, s.lightVolume.downsample));
     }
 
     // Brings the light volume up to date (CpuRayCaster::bringUpToDate) and uploads it when its
@@ -172,7 +165,6 @@ struct GpuRayCaster::Impl {
                                                         referenceStep, options);
             stats = lightVolume->build(classification, templateLibrary.current(), lighting, s,
                                        s.threads);
-            lightVolumeSettings = s;
             lightVolumeLightingCurrent = true;
             ++lightVolumeChanges;
         }

@@ -100,7 +100,6 @@ private:
     struct LightCache {
         std::unique_ptr<LightVolume> volume;
         Classification classification;  ///< what volume's estimate was computed with
-        RenderSettings settings;
         bool lightingCurrent = false;
         /// classificationSerial_ when the estimate was last brought up to date.
         std::uint64_t classificationSerial = ~std::uint64_t(0);

@@ -62,6 +62,9 @@ public:
 
     glm::ivec3 dims() const { return dims_; }
     const LightVolumeOptions& options() const { return options_; }
+    /// Whether the cells hold the estimate these settings ask for at this resolution: the same
+    /// options and every render setting the template estimate reads (not the camera's).
+    bool matches(const RenderSettings& settings, int downsample) const;
     /// Memory of the cached estimate (and transmittance grids), bytes.
     std::size_t bytes() const;
     bool valid() const { return built_; }
@@ -89,6 +92,7 @@ private:
     glm::dmat4 worldFromVoxel_;
     double referenceStep_;
     LightVolumeOptions options_;
+    RenderSettings builtWith_;  ///< the settings of the last build()
     glm::ivec3 dims_{0};
     int lights_ = 0;
     bool built_ = false;
