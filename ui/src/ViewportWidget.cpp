@@ -264,6 +264,17 @@ void ViewportWidget::refine() {
     }
 }
 
+bool ViewportWidget::onlyCameraMovedSinceFullFrame() const {
+    return haveFullFrame_ && document_->lightingSerial() == fullLightingSerial_ &&
+           document_->classificationSerial() == fullClassificationSerial_;
+}
+
+void ViewportWidget::rememberFullFrame() {
+    fullLightingSerial_ = document_->lightingSerial();
+    fullClassificationSerial_ = document_->classificationSerial();
+    haveFullFrame_ = true;
+}
+
 void ViewportWidget::requestCpuFrame(bool preview) {
     const QSize full = fullFrameSize();
     RenderRequest r;
@@ -283,8 +294,7 @@ void ViewportWidget::requestCpuFrame(bool preview) {
         // does not depend on the camera, so the preview reads it from a light volume that the
         // whole drag shares. A light drag or an edit keeps per-sample templates, which cost
         // nothing up front.
-        const bool cameraMove = haveFullFrame_ && r.lightingSerial == fullLightingSerial_ &&
-                                r.classificationSerial == fullClassificationSerial_;
+        const bool cameraMove = onlyCameraMovedSinceFullFrame();
         if (r.settings.method == Method::Templates && cameraMove) {
             r.settings.method = Method::TemplatesCached;
             r.settings.lightVolume.downsample = kPreviewLightVolumeDownsample;
@@ -296,9 +306,7 @@ void ViewportWidget::requestCpuFrame(bool preview) {
     } else {
         r.width = full.width();
         r.height = full.height();
-        fullLightingSerial_ = r.lightingSerial;
-        fullClassificationSerial_ = r.classificationSerial;
-        haveFullFrame_ = true;
+        rememberFullFrame();
     }
     lastRequestId_ = r.id;
     lastRequestPreview_ = preview;
@@ -367,16 +375,11 @@ bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
         if (preview) {
             // As for CPU frames: while the light or the materials change, previews use
             // per-sample templates instead of rebuilding the light volume (on this thread).
-            const bool cameraMove = haveFullFrame_ &&
-                                    document_->lightingSerial() == fullLightingSerial_ &&
-                                    document_->classificationSerial() == fullClassificationSerial_;
-            if (settings.method == Method::TemplatesCached && !cameraMove) {
+            if (settings.method == Method::TemplatesCached && !onlyCameraMovedSinceFullFrame()) {
                 settings.method = Method::Templates;
             }
         } else {
-            fullLightingSerial_ = document_->lightingSerial();
-            fullClassificationSerial_ = document_->classificationSerial();
-            haveFullFrame_ = true;
+            rememberFullFrame();
         }
         gpu_->render(scene.camera, px.width(), px.height(), settings,
                      preview ? render::RenderQuality::Preview : render::RenderQuality::Full);

@@ -116,6 +116,9 @@ private:
     void scheduleFrame();
     void refine();
     void requestCpuFrame(bool preview);
+    /// Light and materials as in the last full-quality frame: only the camera moved since.
+    bool onlyCameraMovedSinceFullFrame() const;
+    void rememberFullFrame();
     void cpuFrameReady(const RenderedFrame& frame);
     bool useGpuFor(Method method) const;
     void setBackend(Backend backend, const QString& description);
