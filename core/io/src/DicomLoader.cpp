@@ -16,7 +16,6 @@
 #include "Readers.h"
 #include "core/Error.h"
 #include "core/Parallel.h"
-#include "io/LoadCancelled.h"
 
 namespace diaphane::io {
 namespace {
@@ -59,12 +58,12 @@ Scan scan(LoadContext& ctx) {
     ctx.progress.beginStage("reading DICOM headers", 0.1, files.size());
     parallelFor(int(files.size()), r.threads, [&](int i) {
         const std::string& f = files[std::size_t(i)];
-        if (looksLikeDicom(readFilePrefix(f, 256))) {
-            dicom[std::size_t(i)] = 1;
+        const bool isDicom = looksLikeDicom(readFilePrefix(f, 256));
+        dicom[std::size_t(i)] = isDicom ? 1 : 0;
+        // In a folder, other files are skipped; a single file must be DICOM: say why it is not.
+        if (isDicom || !folder) {
             try {
                 headers[std::size_t(i)] = readDicomHeader(f);
-            } catch (const LoadCancelled&) {
-                throw;
             } catch (const Error& e) {
                 errors[std::size_t(i)] = e.what();
             } catch (const std::bad_alloc&) {
@@ -72,17 +71,6 @@ Scan scan(LoadContext& ctx) {
             } catch (const std::exception& e) {
                 // Anything the parser itself throws on a damaged file (seen by fuzzing: a
                 // std::out_of_range) makes that file unreadable, not the whole folder.
-                errors[std::size_t(i)] = unreadable(f, e);
-            }
-        } else if (!folder) {
-            // A single file must be DICOM; say why it is not.
-            try {
-                headers[std::size_t(i)] = readDicomHeader(f);
-            } catch (const Error& e) {
-                errors[std::size_t(i)] = e.what();
-            } catch (const std::bad_alloc&) {
-                throw;
-            } catch (const std::exception& e) {
                 errors[std::size_t(i)] = unreadable(f, e);
             }
         }
