@@ -13,21 +13,10 @@
 
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string output;  // stdout and stderr
-};
+using Result = diaphane::test::CommandResult;  // output: stdout and stderr
 
 Result run(const std::string& args) {
-    const std::string cmd = std::string(DIAPHANE_CLI) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    Result r{-1, {}};
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
-    const int status = pclose(p);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return diaphane::test::runCommand(std::string(DIAPHANE_CLI) + " " + args + " 2>&1");
 }
 
 int lineCount(const std::string& s) {

@@ -165,13 +165,9 @@ TEST(ImageMetrics, RejectsMismatchedOrTinyImages) {
 }
 
 // Runs a command and returns its standard output, or nullopt when it cannot run or exits non-zero.
-std::optional<std::string> runCommand(const std::string& command) {
-    FILE* p = popen(command.c_str(), "r");
-    if (!p) return std::nullopt;
-    std::string out;
-    std::array<char, 512> buf;
-    while (std::fgets(buf.data(), int(buf.size()), p)) out += buf.data();
-    return pclose(p) == 0 ? std::optional<std::string>(out) : std::nullopt;
+std::optional<std::string> outputOf(const std::string& command) {
+    diaphane::test::CommandResult r = diaphane::test::runCommand(command);
+    return r.exitCode == 0 ? std::optional<std::string>(std::move(r.output)) : std::nullopt;
 }
 
 TEST(ImageMetrics, SsimAgreesWithScikitImage) {
@@ -199,8 +195,8 @@ TEST(ImageMetrics, SsimAgreesWithScikitImage) {
     // Debian's interpreter first: the PATH may lead to another python3 without python3-skimage.
     std::optional<std::string> out;
     for (const char* python : {"/usr/bin/python3", "python3"}) {
-        out = runCommand(std::string(python) + " " + dir + "/ssim.py " + dir + "/a.png " + dir +
-                         "/b.png 2>/dev/null");
+        out = outputOf(std::string(python) + " " + dir + "/ssim.py " + dir + "/a.png " + dir +
+                       "/b.png 2>/dev/null");
         if (out && out->find("no-skimage") == std::string::npos) break;
         out.reset();
     }

@@ -17,23 +17,12 @@
 namespace diaphane::test {
 namespace {
 
-struct Result {
-    int exitCode;
-    std::string output;
-};
+using Result = diaphane::test::CommandResult;
 
 // stdout only when quiet (for JSON), else stdout and stderr.
 Result run(const std::string& args, bool stdoutOnly = false) {
-    const std::string cmd =
-        std::string(DIAPHANE_CLI) + " " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
-    FILE* p = popen(cmd.c_str(), "r");
-    Result r{-1, {}};
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
-    const int status = pclose(p);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return diaphane::test::runCommand(std::string(DIAPHANE_CLI) + " " + args +
+                                      (stdoutOnly ? " 2>/dev/null" : " 2>&1"));
 }
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }

@@ -14,21 +14,10 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr
-};
+using Result = diaphane::test::CommandResult;  // output: stdout and stderr
 
 Result run(const std::string& env, const std::string& args) {
-    const std::string cmd = env + " " + std::string(DIAPHANE_CLI) + " " + args + " 2>&1";
-    Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
-    const int status = pclose(p);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return diaphane::test::runCommand(env + " " + std::string(DIAPHANE_CLI) + " " + args + " 2>&1");
 }
 
 int count(const std::string& s, const std::string& what) {

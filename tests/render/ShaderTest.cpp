@@ -30,20 +30,8 @@ namespace {
 
 using namespace render;
 
-struct CommandResult {
-    int exitCode = -1;
-    std::string output;
-};
-
-CommandResult run(const std::string& command) {
-    CommandResult r;
-    FILE* p = popen((command + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
-    const int status = pclose(p);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+test::CommandResult run(const std::string& command) {
+    return diaphane::test::runCommand(command + " 2>&1");
 }
 
 std::set<std::string> stageFilesOfPrograms() {
@@ -106,7 +94,7 @@ TEST(Shaders, GlslangValidatorAcceptsEveryStage) {
         const ExpandedShader e = expandShader(stage);
         const std::string path = dir + "/" + stage;
         std::ofstream(path) << e.text;
-        const CommandResult r = run("'" + validator + "' '" + path + "'");
+        const auto r = run("'" + validator + "' '" + path + "'");
         EXPECT_EQ(r.exitCode, 0) << stage << " (" << describeSources(e) << "):\n" << r.output;
     }
 }

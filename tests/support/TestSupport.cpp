@@ -1,9 +1,12 @@
 #include "support/TestSupport.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -62,6 +65,17 @@ void writeFailureImages(const std::string& name, const Image& actual, const Imag
         diff.pixels()[i] = glm::vec4(glm::vec3(d), 1.0f);
     }
     writePng(dir + "/" + name + "-diff.png", diff);
+}
+
+CommandResult runCommand(const std::string& command) {
+    CommandResult r;
+    FILE* p = popen(command.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
+    const int status = pclose(p);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
 }
 
 }  // namespace diaphane::test
