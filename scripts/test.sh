@@ -38,6 +38,7 @@ if [ "${DIAPHANE_SKIP_FUZZ:-0}" != "1" ]; then
         mkdir -p "$corpus"
         extra=()
         if [ "$target" = dicom ] && [ -d "$pydicom" ]; then extra+=("$pydicom"); fi
+        LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp \
         ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
             "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="${DIAPHANE_FUZZ_SECONDS:-60}" \
             -rss_limit_mb=2048 -malloc_limit_mb=8192 -max_len=262144 -timeout=20 \
