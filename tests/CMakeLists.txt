@@ -100,6 +100,7 @@ if(TARGET diaphane_io)
     find_package(DCMTK REQUIRED CONFIG)
     add_executable(io_tests
         io/BudgetTest.cpp
+        io/DicomRleTest.cpp
         io/DicomSyntheticTest.cpp
         io/DicomTest.cpp
         io/DicomWriter.cpp

@@ -14,6 +14,7 @@ add_library(diaphane_io STATIC
     src/DicomFile.cpp
     src/DicomLoader.cpp
     src/DicomPixels.cpp
+    src/DicomRle.cpp
     src/DicomSeries.cpp
     src/FileUtil.cpp
     src/ImageDecoder.cpp

@@ -256,6 +256,21 @@ TEST(FuzzRegression, ParserExceptionsBecomeErrorsNamingTheFile) {
     LoadRequest huge;
     huge.path = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-huge-element.dcm";
     EXPECT_THROW((void)loadVolume(huge), Error);
+
+    // pydicom's MR_small_RLE.dcm with its second segment offset set to 0xFFFFFF00: DCMTK
+    // 3.6.7's RLE codec reads far out of bounds on it (a crash found by fuzz_dicom); our
+    // decoder refuses it.
+    LoadRequest rle;
+    rle.path = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-rle-offset.dcm";
+    try {
+        (void)loadVolume(rle);
+        FAIL() << "an RLE frame with a segment offset past its end loaded";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("fuzz-dicom-rle-offset.dcm"), std::string::npos) << what;
+        EXPECT_NE(what.find("RLE segment 2 starts at offset 4294967040"), std::string::npos)
+            << what;
+    }
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 #include <dcmtk/dcmdata/dcpixel.h>
 #include <dcmtk/dcmdata/dcpixseq.h>
 #include <dcmtk/dcmdata/dcpxitem.h>
-#include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmdata/dcxfer.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
@@ -22,6 +21,7 @@
 #include <limits>
 #include <mutex>
 
+#include "DicomRle.h"
 #include "FileUtil.h"
 #include "Jpeg2000.h"
 #include "core/Error.h"
@@ -38,7 +38,7 @@ void initDcmtk() {
         OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
         DJDecoderRegistration::registerCodecs();
         DJLSDecoderRegistration::registerCodecs();
-        DcmRLEDecoderRegistration::registerCodecs();
+        // RLE is decoded by DicomRle.cpp, not by DCMTK's codec.
     });
 }
 
@@ -394,6 +394,41 @@ bool jpegStreamIsYcbcr(const std::uint8_t* d, std::size_t n) {
     return false;
 }
 
+// The pixel sequence (fragments) of encapsulated pixel data.
+DcmPixelSequence* pixelSequence(DcmPixelData* pixelData, E_TransferSyntax xfer,
+                                const std::string& path) {
+    DcmPixelSequence* seq = nullptr;
+    if (pixelData->getEncapsulatedRepresentation(xfer, nullptr, seq).bad() || !seq)
+        throw Error(path, "cannot access the compressed pixel fragments");
+    return seq;
+}
+
+// One frame's fragments [range.first, range.second) joined into one stream of at most
+// maxBytes (plus 1 MiB of slack for headers).
+std::vector<std::uint8_t> frameStream(DcmPixelSequence* seq, std::pair<unsigned, unsigned> range,
+                                      std::size_t maxBytes, const std::string& path,
+                                      const std::string& codec) {
+    std::vector<std::uint8_t> stream;
+    for (unsigned i = range.first; i < range.second; ++i) {
+        DcmPixelItem* it = nullptr;
+        Uint8* d = nullptr;
+        if (seq->getItem(it, i).bad() || it->getUint8Array(d).bad())
+            throw Error(path, "broken " + codec + " fragment");
+        if (d) stream.insert(stream.end(), d, d + it->getLength());
+        if (stream.size() > maxBytes + (1u << 20))
+            throw Error(path, codec + " frame is larger than the memory budget allows");
+    }
+    return stream;
+}
+
+// 1-bit pixels, packed least significant bit first, to one byte per pixel.
+std::vector<std::uint8_t> unpackBits(const std::uint8_t* packed, std::uint64_t pixels) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(pixels));
+    for (std::uint64_t p = 0; p < pixels; ++p)
+        out[std::size_t(p)] = (packed[p >> 3] >> (p & 7)) & 1;
+    return out;
+}
+
 bool isLossyJpeg(E_TransferSyntax x) { return x == EXS_JPEGProcess1 || x == EXS_JPEGProcess2_4; }
 
 std::uint64_t expectedFrameBytes(const DicomFrame& h, bool native) {
@@ -559,30 +594,38 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
     }
 
     if (!pixelData) throw Error(path, "pixel data is not in a form that can be decoded");
-    if (isJpeg2000(l.xfer)) {
-        DcmPixelSequence* seq = nullptr;
-        if (pixelData->getEncapsulatedRepresentation(l.xfer, nullptr, seq).bad() || !seq) {
-            throw Error(path, "cannot access the JPEG 2000 fragments");
+    const auto frameSubject = [&](int f) {
+        return path + (h.fileFrames > 1 ? " frame " + std::to_string(f + 1) : "");
+    };
+    if (l.xfer == EXS_RLELossless) {
+        const auto seq = pixelSequence(pixelData, l.xfer, path);
+        const auto ranges = frameFragments(seq, h.fileFrames, path);
+        const std::uint64_t pixels = std::uint64_t(h.rows) * std::uint64_t(h.columns);
+        const bool bits = h.bitsAllocated == 1;
+        for (int f : frames) {
+            const std::vector<std::uint8_t> stream =
+                frameStream(seq, ranges[std::size_t(f)], 2 * maxFrameBytes, path, "RLE");
+            DecodedFrame d;
+            d.bytesPerSample = bps;
+            d.photometric = h.photometric;
+            d.planarConfiguration = 0;
+            d.bitsStored = h.bitsStored;
+            d.bytes = decodeDicomRle(stream.data(), stream.size(),
+                                     bits ? std::size_t((pixels + 7) / 8) : std::size_t(pixels),
+                                     bits ? 1 : h.samplesPerPixel, bps, frameSubject(f));
+            if (bits) d.bytes = unpackBits(d.bytes.data(), pixels);
+            sink(f, d);
         }
+        return;
+    }
+    if (isJpeg2000(l.xfer)) {
+        const auto seq = pixelSequence(pixelData, l.xfer, path);
         const auto ranges = frameFragments(seq, h.fileFrames, path);
         for (int f : frames) {
-            std::vector<std::uint8_t> stream;
-            for (unsigned i = ranges[std::size_t(f)].first; i < ranges[std::size_t(f)].second;
-                 ++i) {
-                DcmPixelItem* it = nullptr;
-                Uint8* d = nullptr;
-                if (seq->getItem(it, i).bad() || it->getUint8Array(d).bad()) {
-                    throw Error(path, "broken JPEG 2000 fragment");
-                }
-                if (d) stream.insert(stream.end(), d, d + it->getLength());
-                if (stream.size() > maxFrameBytes + (1u << 20)) {
-                    throw Error(path, "JPEG 2000 frame is larger than the memory budget allows");
-                }
-            }
-            const std::string subject =
-                path + (h.fileFrames > 1 ? " frame " + std::to_string(f + 1) : "");
+            const std::vector<std::uint8_t> stream =
+                frameStream(seq, ranges[std::size_t(f)], maxFrameBytes, path, "JPEG 2000");
             const Jpeg2000Image img = decodeJpeg2000(stream.data(), stream.size(), h.columns,
-                                                     h.rows, h.samplesPerPixel, subject);
+                                                     h.rows, h.samplesPerPixel, frameSubject(f));
             DecodedFrame d;
             d.bytesPerSample = bps;
             d.photometric =
@@ -655,13 +698,8 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
             }
         }
         d.bytes.assign(buffer.begin(), buffer.begin() + std::ptrdiff_t(frameBytes));
-        if (h.bitsAllocated == 1) {
-            const std::uint64_t pixels = std::uint64_t(h.rows) * std::uint64_t(h.columns);
-            std::vector<std::uint8_t> bits(static_cast<std::size_t>(pixels));
-            for (std::uint64_t p = 0; p < pixels; ++p)
-                bits[std::size_t(p)] = (buffer[p >> 3] >> (p & 7)) & 1;
-            d.bytes = std::move(bits);
-        }
+        if (h.bitsAllocated == 1)
+            d.bytes = unpackBits(buffer.data(), std::uint64_t(h.rows) * std::uint64_t(h.columns));
         sink(f, d);
     }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Reading DICOM files through DCMTK: headers into DicomFrame records, pixel data of selected
-// frames into host-order sample buffers (decompressing RLE, JPEG, JPEG-LS through DCMTK's
+// frames into host-order sample buffers (RLE by DicomRle, JPEG and JPEG-LS through DCMTK's
 // codecs and JPEG 2000 through OpenJPEG). DCMTK types stay inside DicomFile.cpp.
 
 #include <cstdint>
