@@ -35,7 +35,7 @@ mkdir -p build-fuzz/artifacts
 pydicom=/usr/lib/python3/dist-packages/pydicom/data/test_files
 
 # Inputs per target in the fixed run: about a minute each on a 2-core machine.
-declare -A runs=([dicom]=12000 [nrrd]=250000 [slices]=12000)
+declare -A runs=([dicom]=12000 [nrrd]=250000 [slices]=30000)
 for target in dicom nrrd slices; do
     inputs=()
     if [ "$mode" = explore ]; then
