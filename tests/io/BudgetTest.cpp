@@ -18,19 +18,6 @@
 namespace diaphane::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-std::string errorOf(const io::LoadRequest& r) {
-    try {
-        io::loadVolume(r);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
 TEST(Budget, LidcDownsampledByABoxFilterToFit) {
     REQUIRE_DATA(dir, "lidc_idri_0314_ct_subset");
     const io::LoadedVolume full = load(dir);

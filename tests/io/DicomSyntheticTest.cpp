@@ -17,30 +17,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-std::string errorOf(const io::LoadRequest& r) {
-    try {
-        io::loadVolume(r);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
-class SyntheticDicom : public ::testing::Test {
+class SyntheticDicom : public TempDirTest {
 protected:
-    void SetUp() override { dir_ = makeTempDir("diaphane-dicom"); }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
-    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    SyntheticDicom() : TempDirTest("diaphane-dicom") {}
     io::LoadRequest request() const {
         io::LoadRequest r;
         r.path = dir_;
         return r;
     }
-    std::string dir_;
 };
 
 // A cone of brightness around a world point: smooth, so interpolation errors are small and a

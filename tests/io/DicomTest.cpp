@@ -20,25 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-std::string errorOf(const io::LoadRequest& r) {
-    try {
-        io::loadVolume(r);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
-std::string errorOf(const std::string& path) {
-    io::LoadRequest r;
-    r.path = path;
-    return errorOf(r);
-}
-
 bool hasWarning(const io::LoadedVolume& v, const std::string& part) {
     return std::any_of(v.metadata.warnings.begin(), v.metadata.warnings.end(),
                        [&](const std::string& w) { return contains(w, part); });

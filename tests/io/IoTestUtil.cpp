@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/Error.h"
 #include "core/Image.h"
 #include "io/VolumeLoader.h"
 #include "support/TestSupport.h"
@@ -37,6 +38,25 @@ io::LoadedVolume load(const std::string& path) {
 }
 
 io::LoadedVolume load(const io::LoadRequest& request) { return io::loadVolume(request); }
+
+std::string errorOf(const io::LoadRequest& request) {
+    try {
+        io::loadVolume(request);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(loaded)";
+}
+
+std::string errorOf(const std::string& path) {
+    io::LoadRequest r;
+    r.path = path;
+    return errorOf(r);
+}
+
+void TempDirTest::SetUp() { dir_ = makeTempDir(prefix_); }
+
+void TempDirTest::TearDown() { std::filesystem::remove_all(dir_); }
 
 std::size_t worldMismatches(const Volume& a, const Volume& b, double maxDiff, std::size_t* compared,
                             double tol) {

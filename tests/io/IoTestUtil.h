@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Volume.h"
@@ -35,6 +36,26 @@ std::optional<std::string> pydicomDir();
 
 io::LoadedVolume load(const std::string& path);
 io::LoadedVolume load(const io::LoadRequest& request);
+
+/// The message of the diaphane::Error that loading throws, or "(loaded)" when it loads.
+std::string errorOf(const io::LoadRequest& request);
+std::string errorOf(const std::string& path);
+inline bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+
+/// A fixture with a fresh temporary folder per test, removed afterwards.
+class TempDirTest : public ::testing::Test {
+protected:
+    explicit TempDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+    void SetUp() override;
+    void TearDown() override;
+    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    std::string dir_;
+
+private:
+    std::string prefix_;
+};
 
 /// Whether two volumes hold the same values at the same world positions: every voxel centre of
 /// a must be a voxel centre of b (within tol voxels) and the values equal (within maxDiff).

@@ -15,25 +15,6 @@
 namespace diaphane::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-std::string errorOf(const io::LoadRequest& r) {
-    try {
-        io::loadVolume(r);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
-std::string errorOf(const std::string& path) {
-    io::LoadRequest r;
-    r.path = path;
-    return errorOf(r);
-}
-
 // The same GE EPI volume as a DICOM series, MetaImage and NRRD (the latter two have their rows
 // flipped): identical voxels at identical world positions.
 TEST(ResearchFormats, I2niiDicomMhaAndNrrdAgreeInWorldSpace) {
@@ -149,11 +130,9 @@ TEST(ResearchFormats, NiftiFromTotalSegmentator) {
 
 // ---- synthetic files ---------------------------------------------------------------------
 
-class Synthetic : public ::testing::Test {
+class Synthetic : public TempDirTest {
 protected:
-    void SetUp() override { dir_ = makeTempDir("diaphane-io"); }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
-    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    Synthetic() : TempDirTest("diaphane-io") {}
 
     // 4x3x2 int16 ramp: value = i + 10 j + 100 k - 50.
     static std::vector<std::int16_t> ramp() {
@@ -181,8 +160,6 @@ protected:
                 for (int i = 0; i < 4; ++i)
                     EXPECT_FLOAT_EQ(v.scalar(i, j, k), float(i + 10 * j + 100 * k - 50));
     }
-
-    std::string dir_;
 };
 
 TEST_F(Synthetic, NrrdLayouts) {

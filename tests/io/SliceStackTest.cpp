@@ -20,24 +20,9 @@
 namespace diaphane::test {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-std::string errorOf(const io::LoadRequest& r) {
-    try {
-        io::loadVolume(r);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded)";
-}
-
-class Stack : public ::testing::Test {
+class Stack : public TempDirTest {
 protected:
-    void SetUp() override { dir_ = makeTempDir("diaphane-stack"); }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
-    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    Stack() : TempDirTest("diaphane-stack") {}
     // A w x h RGB image whose every pixel is (tag, x, y).
     static std::vector<std::uint8_t> tagged(int w, int h, int tag) {
         std::vector<std::uint8_t> rgb;
@@ -46,7 +31,6 @@ protected:
                 rgb.insert(rgb.end(), {std::uint8_t(tag), std::uint8_t(x), std::uint8_t(y)});
         return rgb;
     }
-    std::string dir_;
 };
 
 TEST_F(Stack, NaturalOrderSpacingAndOrientation) {
