@@ -255,6 +255,14 @@ TEST(FuzzRegression, ParserExceptionsBecomeErrorsNamingTheFile) {
         EXPECT_NE(what.find("RLE segment 2 starts at offset 4294967040"), std::string::npos)
             << what;
     }
+
+    // A baseline JPEG fragment with a TEM marker (FF01) right after SOI: DCMTK 3.6.7's scan for
+    // the sample precision never moves past it, so loading hung (found by fuzz_dicom); the
+    // stream is now refused before DCMTK sees it.
+    const std::string tem =
+        test::errorOf(DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-jpeg-tem.dcm");
+    EXPECT_TRUE(test::contains(tem, "fuzz-dicom-jpeg-tem.dcm")) << tem;
+    EXPECT_TRUE(test::contains(tem, "TEM marker")) << tem;
 }
 
 }  // namespace

@@ -394,6 +394,29 @@ bool jpegStreamIsYcbcr(const std::uint8_t* d, std::size_t n) {
     return false;
 }
 
+// DCMTK 3.6.7 walks the markers of each JPEG fragment for the sample precision before it
+// decodes (DJCodecDecoder::scanJpegDataForBitDepth) and never moves past a TEM marker (FF01):
+// a stream with one before its frame header hangs the loader (found by fuzz_dicom). This walk
+// visits at least every marker DCMTK's does and refuses such a stream first.
+void checkJpegMarkers(const std::uint8_t* d, std::size_t n, const std::string& path) {
+    std::size_t i = 0;
+    while (d && i + 4 < n && d[i] == 0xFF) {
+        const std::uint8_t m = d[i + 1];
+        if (m == 0x01) {
+            throw Error(path,
+                        "JPEG stream has a TEM marker before its frame header "
+                        "(not decodable by DCMTK)");
+        }
+        const bool sof = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+        if (sof) return;
+        if ((m >= 0xD0 && m <= 0xD9) || m == 0xFF) {
+            i += m == 0xFF ? 1 : 2;  // standalone markers; FF fill bytes
+            continue;
+        }
+        i += 2 + (std::size_t(d[i + 2]) << 8 | d[i + 3]);
+    }
+}
+
 // The pixel sequence (fragments) of encapsulated pixel data.
 DcmPixelSequence* pixelSequence(DcmPixelData* pixelData, E_TransferSyntax xfer,
                                 const std::string& path) {
@@ -660,6 +683,15 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
         return;
     }
 
+    if (l.xfer >= EXS_JPEGProcess1 && l.xfer <= EXS_JPEGProcess14SV1) {
+        DcmPixelSequence* seq = pixelSequence(pixelData, l.xfer, path);
+        for (unsigned long i = 1; i < seq->card(); ++i) {
+            DcmPixelItem* it = nullptr;
+            Uint8* bytes = nullptr;
+            if (seq->getItem(it, i).good() && it->getUint8Array(bytes).good())
+                checkJpegMarkers(bytes, it->getLength(), path);
+        }
+    }
     Uint32 frameSize = 0;
     if (pixelData->getUncompressedFrameSize(l.ds, frameSize).bad() || frameSize < frameBytes) {
         throw Error(path, "cannot determine the frame size");
