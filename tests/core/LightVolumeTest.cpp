@@ -92,6 +92,53 @@ TEST(LightVolume, AMaterialEditRecomputesOnlyWhatItReachesAndMatchesAFullRebuild
     EXPECT_TRUE(sameImage(incremental, fresh.render(s.camera, 24, 24, rs)));
 }
 
+TEST(LightVolume, EachCellIsReachedOnlyByItsOwnMaterialsReach) {
+    // The block and inclusion of the test above, with the block dense (templates a few cells
+    // wide), plus a near-transparent, scattering cube 9 cells from the inclusion, whose
+    // templates reach further than that. Editing the inclusion must re-evaluate that cube (its
+    // reach spans the distance) but no more of the dense block than without the cube: one
+    // radius for every cell, the largest, would re-evaluate the block out to 9 cells and more.
+    constexpr int kFar0 = 14, kFar1 = 20, kGap = kFar0 - 6 + 1;
+    const auto editInclusion = [](bool withFarMaterial) {
+        Scene s = blockWithInclusion();
+        s.materials[0].opacity = 0.9f;
+        if (withFarMaterial) {
+            auto v = std::make_shared<Volume>(*s.volume);
+            for (int k = kFar0; k < kFar1; ++k)
+                for (int j = kFar0; j < kFar1; ++j)
+                    for (int i = kFar0; i < kFar1; ++i) v->setScalar(i, j, k, 500);
+            s.volume = v;
+            Material far = s.materials[0];
+            far.name = "translucent";
+            far.lower = 450;
+            far.upper = 600;
+            far.opacity = 0.02f;
+            far.albedo = 0.95f;
+            s.materials.push_back(far);
+        }
+        CpuRayCaster caster(s);
+        RenderSettings rs = cachedSettings();
+        rs.lightVolume.globalShadow = false;
+        rs.thinPartMultiple = 1.0f;
+        caster.updateLightVolume(rs);
+        const std::uint64_t full = caster.lightVolumeEvaluations();
+        s.materials[1].albedo = 0.5f;
+        caster.setClassification(s.transferFunction, s.materials);
+        const Image incremental = caster.render(s.camera, 16, 16, rs);
+        const CpuRayCaster fresh(s);
+        EXPECT_TRUE(sameImage(incremental, fresh.render(s.camera, 16, 16, rs)));
+        return caster.lightVolumeEvaluations() - full;
+    };
+    const std::uint64_t without = editInclusion(false), with = editInclusion(true);
+    const std::uint64_t farCells = std::uint64_t(kFar1 - kFar0) * (kFar1 - kFar0) * (kFar1 - kFar0);
+    std::printf("cells re-evaluated after the edit: %llu without, %llu with the far cube\n",
+                (unsigned long long)without, (unsigned long long)with);
+    EXPECT_GT(with, without);             // the far cube is within its own reach
+    EXPECT_LE(with, without + farCells);  // and the dense block is not dilated by it
+    // What one radius would have re-evaluated at least: the block within kGap of the corner.
+    EXPECT_LT(without + farCells, std::uint64_t(6 + kGap) * (6 + kGap) * (6 + kGap) - farCells);
+}
+
 TEST(LightVolume, ChangingARenderSettingItDependsOnRebuildsIt) {
     // The multiple-scattering gain is baked into the cells: toggling it must not reuse them.
     const Scene s = makePhantom("head", {true, 24});
