@@ -2,6 +2,7 @@
 # VTK is used here and nowhere else: its ray casters are the peers timed in the same run, and its
 # FreeType text renderer labels the plot. Without VTK the peer rows are skipped with the reason.
 add_library(diaphane_bench STATIC
+    src/BenchContext.cpp
     src/Benchmark.cpp
     src/BenchPlan.cpp
     src/BenchScenes.cpp
@@ -13,6 +14,7 @@ add_library(diaphane_bench STATIC
     src/ReferenceCache.cpp
     src/ReportWriter.cpp
     src/ResultTable.cpp
+    src/SceneRun.cpp
     src/VtkPeer.cpp
 )
 target_include_directories(diaphane_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,8 +8,9 @@
 #include <map>
 #include <memory>
 
+#include "BenchContext.h"
+#include "SceneRun.h"
 #include "bench/BenchPlan.h"
-#include "bench/Canvas.h"
 #include "bench/FrameTiming.h"
 #include "bench/GpuBench.h"
 #include "bench/MachineInfo.h"
@@ -21,71 +22,11 @@
 #include "core/Error.h"
 #include "core/ImageMetrics.h"
 #include "core/Parallel.h"
-#include "core/PathTracer.h"
 #include "core/TemplateGenerator.h"
 #include "core/TemplateLibrary.h"
 
 namespace diaphane::bench {
-
-struct Benchmark::Context {
-    BenchReport report;
-    BenchPlan plan;
-    std::unique_ptr<ReferenceCache> cache;
-    std::unique_ptr<GpuBench> gpu;
-    bool vtk = false;
-    int threads = 1;
-    std::filesystem::path out;
-};
-
 namespace {
-
-// The light-volume edit: the edited material's opacity times this.
-constexpr float kEditOpacityFactor = 0.8f;
-// Seeds of the equal-time path tracer, far from the reference's 0 and 1.
-constexpr std::uint64_t kEqualTimeSeed = 1000;
-
-std::string dimsText(glm::ivec3 d) {
-    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
-}
-
-void setErrors(ResultRow& r, const Image& image, const Image& reference, double noise) {
-    const ImageComparison c = compareImages(image, reference);
-    r.rmse = c.raw.rmse;
-    r.rmseFit = c.fitted.rmse;
-    r.rmseNoiseCorrected = std::sqrt(std::max(0.0, c.raw.rmse * c.raw.rmse - noise * noise));
-    r.relMse = c.raw.relativeMse;
-    r.psnr = c.raw.psnr;
-    r.ssim = c.raw.ssim;
-    r.ssimFit = c.fitted.ssim;
-    r.exposureFit = c.exposureFit;
-}
-
-std::size_t floatBytesOf(const TemplateSet& set) {
-    std::size_t n = 0;
-    for (const auto& m : set.perMaterial) n += m ? m->floatBytes() : 0;
-    return n;
-}
-
-double generationMsOf(const TemplateSet& set) {
-    double ms = 0.0;
-    for (const auto& m : set.perMaterial) ms += m ? m->generationMs : 0.0;
-    return ms;
-}
-
-// File-name safe: letters, digits, '-', '.', others to '_'.
-std::string slug(const std::string& s) {
-    std::string out;
-    for (char ch : s) {
-        const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                        (ch >= '0' && ch <= '9') || ch == '-' || ch == '.';
-        out += ok ? ch : '_';
-    }
-    return out;
-}
-
-std::string resolutionName(int downsample) {
-    return downsample == 1 ? "full" : downsample == 2 ? "half" : "quarter";
-}
 
 // The label a point gets in pareto.png.
 std::string plotLabel(const ResultRow& r) {
@@ -109,31 +50,6 @@ std::string plotFamily(const ResultRow& r) {
     return r.method;
 }
 
-// Reference and methods side by side, labelled: for a reader who wants to look.
-void writeSheet(const std::string& path, const std::vector<std::pair<std::string, Image>>& tiles,
-                const ToneMapping& tone) {
-    if (tiles.empty()) return;
-    const int tw = tiles.front().second.width(), th = tiles.front().second.height();
-    const int labelH = 18, cols = std::min<int>(int(tiles.size()), 6);
-    const int rows = int((tiles.size() + cols - 1) / cols);
-    Canvas c(cols * (tw + 4) + 4, rows * (th + labelH + 4) + 4, glm::vec3(1.0f));
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const int x0 = 4 + int(i % cols) * (tw + 4), y0 = 4 + int(i / cols) * (th + labelH + 4);
-        const Image& img = tiles[i].second;
-        if (img.width() != tw || img.height() != th) continue;
-        const std::vector<std::uint8_t> px = img.toSrgb8(tone);
-        for (int y = 0; y < th; ++y)
-            for (int x = 0; x < tw; ++x) {
-                const std::uint8_t* p = &px[4 * (std::size_t(y) * tw + x)];
-                c.rectangle({x0 + x, y0 + y}, {x0 + x + 1, y0 + y + 1},
-                            glm::vec3(p[0], p[1], p[2]) / 255.0f);
-            }
-        c.text({x0 + tw / 2.0, double(y0 + th + 2)}, tiles[i].first, 11, glm::vec3(0.0f),
-               Canvas::Align::Centre);
-    }
-    writePng(path, c.toRgba8());
-}
-
 }  // namespace
 
 Benchmark::Benchmark(BenchOptions options, std::function<void(const std::string&)> log)
@@ -145,7 +61,7 @@ void Benchmark::log(const std::string& line) const {
 
 BenchReport Benchmark::run() {
     const auto start = std::chrono::steady_clock::now();
-    Context c;
+    BenchContext c;
     c.plan = BenchPlan::forOptions(options_);
     c.out = options_.outDir;
     c.threads = resolveThreadCount(options_.threads);
@@ -187,7 +103,7 @@ BenchReport Benchmark::run() {
     }
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         r.loadMax = std::max(r.loadMax, loadAverage1());
-        runScene(c, scenes[i], i == 0);
+        SceneRun(c, scenes[i], i == 0, log_).run();
     }
     r.loadMax = std::max(r.loadMax, loadAverage1());
     if (!scenes.empty()) runRegeneration(c, scenes.front());
@@ -222,377 +138,7 @@ BenchReport Benchmark::run() {
     return r;
 }
 
-void Benchmark::runScene(Context& c, const BenchScene& bs, bool first) {
-    const Scene& scene = bs.scene;
-    const int w = c.plan.imageSize, h = c.plan.imageSize;
-    const int frames = c.plan.frames;
-    const Camera& cam = scene.camera;
-    const ToneMapping tone;
-    const std::string volumeText = dimsText(scene.volume->dims());
-    std::filesystem::create_directories(c.out / "images" / bs.id);
-    SceneSummary sum;
-    sum.id = bs.id;
-    sum.description = bs.description;
-    sum.volume = volumeText;
-
-    log("scene " + bs.id + " (" + bs.description + ")");
-    const Reference ref = c.cache->get(bs, w, h, c.plan, c.threads, log_);
-    log("  reference: " + std::to_string(ref.spp) + " spp, RMS noise " +
-        formatNumber(ref.rmsStandardError, 3) + (ref.fromCache ? " (cached)" : ""));
-    sum.referenceSpp = ref.spp;
-    sum.referenceRmsNoise = ref.rmsStandardError;
-    sum.referenceMeanNoise = ref.meanStandardError;
-    sum.referenceHalvesRmse = ref.halvesRmse;
-    sum.referenceHalvesSsim = ref.halvesSsim;
-    sum.referenceMs = ref.milliseconds;
-    sum.referenceFromCache = ref.fromCache;
-    std::vector<std::pair<std::string, Image>> tiles = {{"reference", ref.image}};
-
-    auto imagePath = [&](const std::string& name) {
-        return "images/" + bs.id + "/" + slug(name) + ".png";
-    };
-    auto saveImage = [&](const std::string& name, const Image& img) {
-        const std::string rel = imagePath(name);
-        writePng((c.out / rel).string(), img, tone);
-        return rel;
-    };
-    sum.referenceImage = saveImage("reference", ref.image);
-
-    const auto setupStart = std::chrono::steady_clock::now();
-    CpuRayCaster caster(scene);
-    sum.casterSetupMs = msSince(setupStart);
-
-    RenderSettings base;
-    base.threads = c.threads;
-    RenderSettings unlit = base;
-    unlit.method = Method::Unlit;
-    const double stepMm = base.stepFactor * scene.referenceStepMm();
-    auto frameOf = [&](const RenderSettings& s) {
-        return std::function<void(int)>(
-            [&caster, &cam, s, w, h](int i) { caster.render(movedCamera(cam, i), w, h, s); });
-    };
-    const std::function<void(int)> unlitFrame = frameOf(unlit);
-    auto newRow = [&](const std::string& group, const std::string& method,
-                      const std::string& settings) {
-        ResultRow r;
-        r.scene = bs.id;
-        r.group = group;
-        r.method = method;
-        r.settings = settings;
-        r.device = "cpu";
-        r.threads = c.threads;
-        r.width = w;
-        r.height = h;
-        r.volume = volumeText;
-        return r;
-    };
-    // A CPU ray-casting row: the image at the benchmark camera (also the warm-up), then frames
-    // of a camera move interleaved with unlit's.
-    auto measureCpu = [&](const std::string& group, const std::string& settingsText,
-                          const RenderSettings& s, Image& image) {
-        const std::string method(methodName(s.method));
-        ResultRow r = newRow(group, method, settingsText);
-        RayCastStats st;
-        image = caster.render(cam, w, h, s, &st);
-        if (s.method == Method::Unlit) {
-            const Timing t = timeFrames(frames, unlitFrame);
-            r.msMedian = t.median();
-            r.msMin = t.min();
-            r.msMax = t.max();
-            r.ratioToUnlit = 1.0;
-        } else {
-            const PairedTiming p = timeInterleaved(frames, frameOf(s), unlitFrame);
-            r.msMedian = p.subject.median();
-            r.msMin = p.subject.min();
-            r.msMax = p.subject.max();
-            r.ratioToUnlit = p.ratio();
-        }
-        r.frames = frames;
-        setErrors(r, image, ref.image, ref.rmsStandardError);
-        if (s.method == Method::Templates && st.samples > 0) {
-            r.photonsPerSample = double(st.templates.photonsRead) / double(st.samples);
-        }
-        r.lightingBytes = 0.0;
-        r.image = saveImage(method + (settingsText == "default" ? "" : "-" + settingsText), image);
-        log("  " + method + " " + settingsText + ": " + formatNumber(r.msMedian, 4) + " ms (" +
-            formatNumber(r.ratioToUnlit, 3) + "x unlit), rmse " + formatNumber(r.rmse, 3) +
-            ", ssim " + formatNumber(r.ssim, 3));
-        return r;
-    };
-    ResultTable& table = c.report.table;
-
-    // The plain methods.
-    Image image;
-    for (Method m : {Method::Unlit, Method::Phong, Method::Shadow}) {
-        RenderSettings s = base;
-        s.method = m;
-        table.add(measureCpu("main", "default", s, image));
-        tiles.push_back({std::string(methodName(m)), image});
-    }
-
-    // Per-sample templates at the defaults, then one factor at a time.
-    RenderSettings tmpl = base;
-    tmpl.method = Method::Templates;
-    Image templatesImage;
-    {
-        ResultRow r = measureCpu("main", "default", tmpl, templatesImage);
-        const auto set = caster.templateLibrary().current();
-        r.lightingBytes = double(floatBytesOf(*set));
-        r.msBuild = generationMsOf(*set);
-        table.add(r);
-        tiles.push_back({"templates", templatesImage});
-    }
-    const double templatesMs = table.rows().back().msMedian;
-    if (first || c.plan.sweepEveryScene) {
-        struct Variant {
-            std::string label;
-            std::function<void(RenderSettings&, std::vector<Material>&)> apply;
-        };
-        const std::vector<Variant> variants = {
-            {"count=1",
-             [](RenderSettings&, std::vector<Material>& m) {
-                 for (Material& x : m) x.templates.count = 1;
-             }},
-            {"count=4",
-             [](RenderSettings&, std::vector<Material>& m) {
-                 for (Material& x : m) x.templates.count = 4;
-             }},
-            {"lights=1",
-             [](RenderSettings&, std::vector<Material>& m) {
-                 for (Material& x : m) x.templates.initialLights = 1;
-             }},
-            {"threshold=0.02",
-             [](RenderSettings&, std::vector<Material>& m) {
-                 for (Material& x : m) x.templates.threshold = 0.02f;
-             }},
-            {"threshold=0.005",
-             [](RenderSettings&, std::vector<Material>& m) {
-                 for (Material& x : m) x.templates.threshold = 0.005f;
-             }},
-            {"early-photon=off",
-             [](RenderSettings& s, std::vector<Material>&) { s.earlyPhotonThreshold = 0.0f; }},
-            {"packed", [](RenderSettings& s, std::vector<Material>&) { s.packedTemplates = true; }},
-            {"multiple-scattering=off",
-             [](RenderSettings& s, std::vector<Material>&) { s.multipleScattering = false; }},
-        };
-        for (const Variant& v : variants) {
-            RenderSettings s = tmpl;
-            std::vector<Material> materials = scene.materials;
-            v.apply(s, materials);
-            const bool regenerate = materials != scene.materials;
-            if (regenerate) caster.setClassification(scene.transferFunction, materials);
-            Image img;
-            ResultRow r = measureCpu("templates-sweep", v.label, s, img);
-            const auto set = caster.templateLibrary().current();
-            r.lightingBytes = double(s.packedTemplates ? set->packedBytes() : floatBytesOf(*set));
-            // Only variants that change the templates generate any.
-            r.msBuild = regenerate ? caster.lastTemplateUpdate().milliseconds : kNotApplicable;
-            table.add(r);
-            if (regenerate) caster.setClassification(scene.transferFunction, scene.materials);
-        }
-    } else {
-        c.report.notes.push_back(bs.id +
-                                 ": the one-factor template sweep ran on the first scene "
-                                 "only (--full runs it on every scene).");
-    }
-
-    // templates-cached: each resolution with and without global shadowing.
-    std::vector<int> resolutions = {2, 4};
-    if (first || c.plan.fullLightVolumeEveryScene) {
-        resolutions.insert(resolutions.begin(), 1);
-    } else {
-        c.report.notes.push_back(bs.id +
-                                 ": templates-cached at full resolution ran on the first "
-                                 "scene only (--full runs it on every scene).");
-    }
-    for (int ds : resolutions) {
-        for (bool gs : {false, true}) {
-            RenderSettings s = base;
-            s.method = Method::TemplatesCached;
-            s.lightVolume.downsample = ds;
-            s.lightVolume.globalShadow = gs;
-            const std::string label =
-                "res=" + resolutionName(ds) + ";global-shadow=" + (gs ? "on" : "off");
-            log("  templates-cached " + label + ": building the light volume");
-            const LightVolumeStats built = caster.updateLightVolume(s);
-            // render() brings the light volume up to date every frame; with nothing changed
-            // that is pure overhead, timed here on its own.
-            Timing check;
-            for (int i = 0; i < 3; ++i)
-                check.ms.push_back(caster.updateLightVolume(s).milliseconds);
-            const std::uint64_t before = caster.lightVolumeEvaluations();
-            Image img;
-            ResultRow r = measureCpu("templates-cached", label, s, img);
-            sum.cellsRecomputedByCameraMoves += caster.lightVolumeEvaluations() - before;
-            r.msBuild = built.milliseconds;
-            r.msCheck = check.median();
-            r.lightingBytes = double(caster.lightVolumeBytes());
-            const ImageComparison vs = compareImages(img, templatesImage);
-            r.rmseVsTemplates = vs.raw.rmse;
-            r.ssimVsTemplates = vs.raw.ssim;
-            // A material edit: only the cells it reaches re-evaluate.
-            std::vector<Material> edited = scene.materials;
-            if (!edited.empty()) {
-                Material& m = edited[std::size_t(bs.editMaterial)];
-                m.opacity *= kEditOpacityFactor;
-                const auto editStart = std::chrono::steady_clock::now();
-                caster.setClassification(scene.transferFunction, edited);
-                const LightVolumeStats e = caster.updateLightVolume(s);
-                r.msEdit = msSince(editStart);
-                r.editCellsFraction =
-                    built.evaluated > 0 ? double(e.evaluated) / double(built.evaluated) : 0.0;
-                caster.setClassification(scene.transferFunction, scene.materials);
-            }
-            log("    build " + formatNumber(built.milliseconds, 4) + " ms, edit " +
-                formatNumber(r.msEdit, 4) + " ms (" + formatNumber(100 * r.editCellsFraction, 3) +
-                "% of the cells)");
-            table.add(r);
-            // The sheet shows the finest light volume with global shadowing (the default).
-            if (gs && ds == resolutions.front()) {
-                tiles.push_back({"cached " + resolutionName(ds) + " +gs", img});
-            }
-        }
-    }
-
-    // The path tracer at 1 spp and at the spp that takes as long as per-sample templates.
-    {
-        PathTracer tracer(scene);
-        auto ptSettings = [&](int spp, std::uint64_t seed) {
-            PathTraceSettings p;
-            p.samplesPerPixel = spp;
-            p.seed = seed;
-            p.threads = c.threads;
-            return p;
-        };
-        double oneSppMs = 0.0;
-        for (int pass = 0; pass < 2; ++pass) {
-            int spp = 1;
-            if (pass == 1) {
-                spp = int(std::lround(templatesMs / std::max(oneSppMs, 1e-3)));
-                spp = std::clamp(spp, 2, 4096);
-            }
-            const Image img = tracer.render(cam, w, h, ptSettings(spp, kEqualTimeSeed - 1));
-            const PairedTiming p = timeInterleaved(
-                frames,
-                [&](int i) {
-                    tracer.render(movedCamera(cam, i), w, h,
-                                  ptSettings(spp, kEqualTimeSeed + std::uint64_t(i)));
-                },
-                unlitFrame);
-            ResultRow r = newRow("equal-time", "pathtrace", "spp=" + std::to_string(spp));
-            r.frames = frames;
-            r.msMedian = p.subject.median();
-            r.msMin = p.subject.min();
-            r.msMax = p.subject.max();
-            r.ratioToUnlit = p.ratio();
-            r.spp = spp;
-            r.lightingBytes = 0.0;
-            setErrors(r, img, ref.image, ref.rmsStandardError);
-            r.image = saveImage("pathtrace-spp" + std::to_string(spp), img);
-            if (pass == 0) oneSppMs = r.msMedian;
-            if (pass == 1) tiles.push_back({"pathtrace " + std::to_string(spp) + " spp", img});
-            log("  pathtrace " + std::to_string(spp) + " spp: " + formatNumber(r.msMedian, 4) +
-                " ms, rmse " + formatNumber(r.rmse, 3));
-            table.add(r);
-        }
-    }
-
-    // Our GPU renderer, for the methods it renders.
-    if (c.gpu->available()) {
-        std::vector<RenderSettings> methods;
-        for (Method m : {Method::Unlit, Method::Phong, Method::Shadow, Method::Templates,
-                         Method::TemplatesCached}) {
-            RenderSettings s = base;
-            s.method = m;
-            methods.push_back(s);
-        }
-        std::vector<std::string> gpuNotes;
-        const std::vector<GpuMethodResult> results =
-            c.gpu->run(scene, w, h, methods, frames, gpuNotes);
-        if (first) {
-            for (const std::string& n : gpuNotes) c.report.notes.push_back(n);
-        }
-        double unlitMs = 0.0;
-        for (const GpuMethodResult& g : results) {
-            const std::string method(methodName(g.method));
-            ResultRow r = newRow("gpu", method, "default");
-            r.device = "gpu: " + c.gpu->description();
-            r.frames = g.frames;
-            r.msMedian = g.msMedian;
-            r.msMin = g.msMin;
-            r.msMax = g.msMax;
-            r.msGpu = g.gpuMsMedian;
-            if (g.method == Method::Unlit) unlitMs = g.msMedian;
-            r.ratioToUnlit = unlitMs > 0.0 ? g.msMedian / unlitMs : kNotApplicable;
-            // The GPU reads the same templates (or light volume) as the CPU rows.
-            const ResultRow* cpu = table.find(bs.id, method);
-            r.lightingBytes = cpu ? cpu->lightingBytes : 0.0;
-            setErrors(r, g.image, ref.image, ref.rmsStandardError);
-            r.image = saveImage("gpu-" + method, g.image);
-            if (g.method == Method::Phong) tiles.push_back({"gpu phong", g.image});
-            log("  gpu " + method + ": " + formatNumber(r.msMedian, 4) + " ms, rmse " +
-                formatNumber(r.rmse, 3));
-            table.add(r);
-        }
-    }
-
-    // VTK's mappers, interleaved with our unlit frames so the ratios are side by side.
-    if (c.vtk) {
-        for (VtkMapper mapper : {VtkMapper::Gpu, VtkMapper::Cpu}) {
-            for (bool shaded : {false, true}) {
-                try {
-                    VtkPeer peer(scene, caster.classification(), w, h, mapper, shaded, stepMm,
-                                 c.threads);
-                    const Image img = peer.render(cam);
-                    const PairedTiming p = timeInterleaved(
-                        frames, [&](int i) { peer.renderFrame(movedCamera(cam, i)); }, unlitFrame);
-                    ResultRow r = newRow("peer", peer.name(), "default");
-                    r.device = peer.description();
-                    if (mapper == VtkMapper::Gpu) c.report.vtkGpuDescription = r.device;
-                    r.frames = frames;
-                    r.msMedian = p.subject.median();
-                    r.msMin = p.subject.min();
-                    r.msMax = p.subject.max();
-                    r.ratioToUnlit = p.ratio();
-                    setErrors(r, img, ref.image, ref.rmsStandardError);
-                    r.image = saveImage(peer.name(), img);
-                    if (shaded) tiles.push_back({peer.name(), img});
-                    log("  " + peer.name() + ": " + formatNumber(r.msMedian, 4) + " ms (" +
-                        formatNumber(r.ratioToUnlit, 3) + "x unlit), rmse " +
-                        formatNumber(r.rmse, 3));
-                    table.add(r);
-                } catch (const std::exception& e) {
-                    c.report.notes.push_back(bs.id + ": VTK " +
-                                             (mapper == VtkMapper::Gpu ? "GPU" : "CPU") +
-                                             " mapper failed: " + e.what());
-                }
-            }
-        }
-        // Our times as ratios to theirs: both measured against the same unlit frames.
-        const ResultRow* vcs = table.find(bs.id, "vtk-cpu-shaded");
-        const ResultRow* vgs = table.find(bs.id, "vtk-gpu-shaded");
-        const double vcsRatio = vcs ? vcs->ratioToUnlit : kNotApplicable;
-        const double vgsRatio = vgs ? vgs->ratioToUnlit : kNotApplicable;
-        const double vcsMs = vcs ? vcs->msMedian : kNotApplicable;
-        const double vgsMs = vgs ? vgs->msMedian : kNotApplicable;
-        for (ResultRow& r : table.rows()) {
-            if (r.scene != bs.id) continue;
-            if (r.group == "gpu") {
-                r.ratioToVtkCpuShaded = r.msMedian / vcsMs;
-                r.ratioToVtkGpuShaded = r.msMedian / vgsMs;
-            } else {
-                r.ratioToVtkCpuShaded = r.ratioToUnlit / vcsRatio;
-                r.ratioToVtkGpuShaded = r.ratioToUnlit / vgsRatio;
-            }
-        }
-    }
-
-    sum.sheetImage = "images/" + bs.id + "/sheet.png";
-    writeSheet((c.out / sum.sheetImage).string(), tiles, tone);
-    c.report.scenes.push_back(sum);
-}
-
-void Benchmark::runRegeneration(Context& c, const BenchScene& bs) {
+void Benchmark::runRegeneration(BenchContext& c, const BenchScene& bs) {
     const Scene& scene = bs.scene;
     log("template regeneration on " + bs.id);
     const Histogram histogram = scene.volume->histogram(Classification::kTableSize);
@@ -666,7 +212,7 @@ void Benchmark::runRegeneration(Context& c, const BenchScene& bs) {
     paper.bytesFourByEight = 4 * 8 * paper.bytesPerTemplate;
 }
 
-void Benchmark::runScaling(Context& c) {
+void Benchmark::runScaling(BenchContext& c) {
     const int frames = c.plan.frames;
     const int cachedDownsample = c.plan.scalingCachedDownsample;
     auto measure = [&](const BenchScene& bs, const std::string& group, const std::string& sceneId,

@@ -12,6 +12,8 @@
 
 namespace diaphane::bench {
 
+struct BenchContext;
+
 class Benchmark {
 public:
     /// log receives one line per step (the CLI prints them to stderr).
@@ -22,10 +24,8 @@ public:
     BenchReport run();
 
 private:
-    struct Context;
-    void runScene(Context& c, const BenchScene& scene, bool first);
-    void runRegeneration(Context& c, const BenchScene& scene);
-    void runScaling(Context& c);
+    void runRegeneration(BenchContext& c, const BenchScene& scene);
+    void runScaling(BenchContext& c);
     void log(const std::string& line) const;
 
     BenchOptions options_;
