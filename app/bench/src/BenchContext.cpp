@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bench/FrameTiming.h"
 #include "core/ImageMetrics.h"
 
 namespace diaphane::bench {
@@ -21,6 +22,24 @@ void setErrors(ResultRow& r, const Image& image, const Image& reference, double 
     r.ssim = c.raw.ssim;
     r.ssimFit = c.fitted.ssim;
     r.exposureFit = c.exposureFit;
+}
+
+void timeAgainstUnlit(ResultRow& r, int frames, bool isUnlit, const std::function<void(int)>& frame,
+                      const std::function<void(int)>& unlitFrame) {
+    r.frames = frames;
+    if (isUnlit) {
+        const Timing t = timeFrames(frames, frame);
+        r.msMedian = t.median();
+        r.msMin = t.min();
+        r.msMax = t.max();
+        r.ratioToUnlit = 1.0;
+        return;
+    }
+    const PairedTiming p = timeInterleaved(frames, frame, unlitFrame);
+    r.msMedian = p.subject.median();
+    r.msMin = p.subject.min();
+    r.msMax = p.subject.max();
+    r.ratioToUnlit = p.ratio();
 }
 
 std::size_t floatBytesOf(const TemplateSet& set) {

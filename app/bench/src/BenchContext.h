@@ -37,6 +37,10 @@ std::string dimsText(glm::ivec3 d);
 /// Every error column of a row: raw and exposure-fitted against the reference, and the RMSE
 /// with the reference's own noise taken out.
 void setErrors(ResultRow& r, const Image& image, const Image& reference, double noise);
+/// Times `frames` frames of `frame` and fills the row's frame times and its ratio to unlit:
+/// interleaved with unlitFrame's frames, or, when the row is unlit itself, alone (ratio 1).
+void timeAgainstUnlit(ResultRow& r, int frames, bool isUnlit, const std::function<void(int)>& frame,
+                      const std::function<void(int)>& unlitFrame);
 /// Bytes of a template set's float photons, all materials.
 std::size_t floatBytesOf(const TemplateSet& set);
 /// Milliseconds spent generating a template set, all materials.

@@ -244,24 +244,11 @@ void Benchmark::runScaling(BenchContext& c) {
             r.width = w;
             r.height = h;
             r.volume = dimsText(scene.volume->dims());
-            r.frames = frames;
             if (m == Method::TemplatesCached) r.msBuild = caster.updateLightVolume(s).milliseconds;
             if (m == Method::Templates)
                 r.msBuild = generationMsOf(*caster.templateLibrary().current());
             caster.render(cam, w, h, s);  // warm-up
-            if (m == Method::Unlit) {
-                const Timing t = timeFrames(frames, unlitFrame);
-                r.msMedian = t.median();
-                r.msMin = t.min();
-                r.msMax = t.max();
-                r.ratioToUnlit = 1.0;
-            } else {
-                const PairedTiming p = timeInterleaved(frames, frameOf(s), unlitFrame);
-                r.msMedian = p.subject.median();
-                r.msMin = p.subject.min();
-                r.msMax = p.subject.max();
-                r.ratioToUnlit = p.ratio();
-            }
+            timeAgainstUnlit(r, frames, m == Method::Unlit, frameOf(s), unlitFrame);
             r.lightingBytes = m == Method::TemplatesCached ? double(caster.lightVolumeBytes())
                               : m == Method::Templates
                                   ? double(floatBytesOf(*caster.templateLibrary().current()))

@@ -155,20 +155,7 @@ ResultRow SceneRun::measureCpu(const std::string& group, const std::string& sett
     ResultRow r = newRow(group, method, settingsText);
     RayCastStats st;
     image = caster().render(cam_, w_, h_, s, &st);
-    if (s.method == Method::Unlit) {
-        const Timing t = timeFrames(frames_, unlitFrame_);
-        r.msMedian = t.median();
-        r.msMin = t.min();
-        r.msMax = t.max();
-        r.ratioToUnlit = 1.0;
-    } else {
-        const PairedTiming p = timeInterleaved(frames_, frameOf(s), unlitFrame_);
-        r.msMedian = p.subject.median();
-        r.msMin = p.subject.min();
-        r.msMax = p.subject.max();
-        r.ratioToUnlit = p.ratio();
-    }
-    r.frames = frames_;
+    timeAgainstUnlit(r, frames_, s.method == Method::Unlit, frameOf(s), unlitFrame_);
     setErrors(r, image, ref_.image, ref_.rmsStandardError);
     if (s.method == Method::Templates && st.samples > 0) {
         r.photonsPerSample = double(st.templates.photonsRead) / double(st.samples);
@@ -341,19 +328,14 @@ void SceneRun::equalTimePathTracer() {
                 spp = std::clamp(spp, 2, 4096);
             }
             const Image img = tracer.render(cam_, w_, h_, ptSettings(spp, kEqualTimeSeed - 1));
-            const PairedTiming p = timeInterleaved(
-                frames_,
+            ResultRow r = newRow("equal-time", "pathtrace", "spp=" + std::to_string(spp));
+            timeAgainstUnlit(
+                r, frames_, false,
                 [&](int i) {
                     tracer.render(movedCamera(cam_, i), w_, h_,
                                   ptSettings(spp, kEqualTimeSeed + std::uint64_t(i)));
                 },
                 unlitFrame_);
-            ResultRow r = newRow("equal-time", "pathtrace", "spp=" + std::to_string(spp));
-            r.frames = frames_;
-            r.msMedian = p.subject.median();
-            r.msMin = p.subject.min();
-            r.msMax = p.subject.max();
-            r.ratioToUnlit = p.ratio();
             r.spp = spp;
             r.lightingBytes = 0.0;
             setErrors(r, img, ref_.image, ref_.rmsStandardError);
@@ -418,17 +400,12 @@ void SceneRun::vtkRows() {
                     VtkPeer peer(scene_, caster().classification(), w_, h_, mapper, shaded, stepMm,
                                  c_.threads);
                     const Image img = peer.render(cam_);
-                    const PairedTiming p = timeInterleaved(
-                        frames_, [&](int i) { peer.renderFrame(movedCamera(cam_, i)); },
-                        unlitFrame_);
                     ResultRow r = newRow("peer", peer.name(), "default");
+                    timeAgainstUnlit(
+                        r, frames_, false, [&](int i) { peer.renderFrame(movedCamera(cam_, i)); },
+                        unlitFrame_);
                     r.device = peer.description();
                     if (mapper == VtkMapper::Gpu) c_.report.vtkGpuDescription = r.device;
-                    r.frames = frames_;
-                    r.msMedian = p.subject.median();
-                    r.msMin = p.subject.min();
-                    r.msMax = p.subject.max();
-                    r.ratioToUnlit = p.ratio();
                     setErrors(r, img, ref_.image, ref_.rmsStandardError);
                     r.image = saveImage(peer.name(), img);
                     if (shaded) tiles_.push_back({peer.name(), img});
