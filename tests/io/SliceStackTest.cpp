@@ -82,6 +82,29 @@ TEST_F(Stack, SlicesMustShareSizeAndType) {
     EXPECT_TRUE(contains(errorOf(r), "s2.png: corrupt PNG")) << errorOf(r);
 }
 
+// Inputs found by fuzz_slices: a 100-byte BMP declaring a width of 2^31 - 2 (signed overflow
+// while the memory budget was planned) and a 639-byte JPEG declaring 64016 x 8200 pixels (1.5 GB
+// allocated before the data ran out, per slice). Both are refused from the header.
+TEST_F(Stack, ImpossibleSizesInTinyFilesAreRefusedBeforeAllocating) {
+    const std::string data = DIAPHANE_SOURCE_DIR "/tests/io/data/";
+    io::LoadRequest r;
+    r.path = dir_;
+    r.spacing = glm::dvec3(1.0, 1.0, 2.0);
+    std::filesystem::copy_file(data + "fuzz-slices-huge-width.bmp", path("s1.bmp"));
+    std::string e = errorOf(r);
+    EXPECT_TRUE(contains(e, "s1.bmp: image size 2147483646x")) << e;
+    EXPECT_TRUE(contains(e, "is out of range")) << e;
+    std::filesystem::remove(path("s1.bmp"));
+    for (const char* name : {"s1.jpg", "s2.jpg"})
+        std::filesystem::copy_file(data + "fuzz-slices-huge-jpeg.jpg", path(name));
+    r.stack.maskBackground = true;
+    e = errorOf(r);
+    EXPECT_TRUE(contains(e,
+                         "s1.jpg: corrupt JPEG: the header declares 8200x64016 pixels, more "
+                         "than 639 bytes can hold"))
+        << e;
+}
+
 TEST_F(Stack, DecodersAgree) {
     const int w = 17, h = 9;
     const std::vector<std::uint8_t> rgb = tagged(w, h, 99);

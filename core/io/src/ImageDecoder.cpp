@@ -31,6 +31,24 @@ void checkSize(long w, long h, std::size_t maxPixels, const std::string& subject
     }
 }
 
+// A compressed image cannot hold more than so many pixels per byte of its file: Huffman-coded
+// JPEG spends at least one bit on each 8x8 block's DC term (512 pixels a byte), deflate
+// expands at most 1032-fold and PNG's densest rows pack 8 pixels a byte. A header that
+// declares more is corrupt; refusing it before the pixel buffer is allocated keeps a few
+// hundred bytes from costing gigabytes (found by fuzz_slices).
+constexpr std::size_t kMaxJpegPixelsPerByte = 1024;
+constexpr std::size_t kMaxPngPixelsPerByte = 16384;
+
+void checkPlausible(long w, long h, std::size_t fileBytes, std::size_t maxPerByte,
+                    const char* format, const std::string& subject) {
+    if (std::size_t(w) * std::size_t(h) / maxPerByte > fileBytes) {
+        throw Error(subject, std::string("corrupt ") + format + ": the header declares " +
+                                 std::to_string(w) + "x" + std::to_string(h) +
+                                 " pixels, more than " + std::to_string(fileBytes) +
+                                 " bytes can hold");
+    }
+}
+
 // ---- PNG ---------------------------------------------------------------------------------
 
 struct PngSource {
@@ -114,6 +132,7 @@ DecodedImage decodePng(const std::uint8_t* data, std::size_t size, const std::st
     img.bitDepth = info.bitDepth;
     if (headerOnly) return img;
     checkSize(info.width, info.height, maxPixels, subject);
+    checkPlausible(info.width, info.height, size, kMaxPngPixelsPerByte, "PNG", subject);
     if ((info.channels != 1 && info.channels != 3) || (info.bitDepth != 8 && info.bitDepth != 16)) {
         throw Error(subject, "PNG with " + std::to_string(info.channels) + " channels of " +
                                  std::to_string(info.bitDepth) + " bits is not supported");
@@ -221,6 +240,7 @@ DecodedImage decodeJpeg(const std::uint8_t* data, std::size_t size, const std::s
     img.bitDepth = 8;
     if (headerOnly) return img;
     checkSize(info.width, info.height, maxPixels, subject);
+    checkPlausible(info.width, info.height, size, kMaxJpegPixelsPerByte, "JPEG", subject);
     const std::size_t rowBytes = std::size_t(info.width) * std::size_t(info.channels);
     img.pixels.resize(rowBytes * std::size_t(info.height));
     if (!r.readRows(img.pixels.data(), rowBytes)) {
@@ -523,6 +543,8 @@ DecodedImage decodeAny(const std::uint8_t* data, std::size_t size, const std::st
 
 ImageInfo probeImage(const std::uint8_t* data, std::size_t size, const std::string& subject) {
     const DecodedImage d = decodeAny(data, size, subject, 0, true);
+    // The range check alone (no budget yet): the stack's grid is sized from this.
+    checkSize(d.width, d.height, std::numeric_limits<std::size_t>::max(), subject);
     return {d.width, d.height, d.channels, d.bitDepth};
 }
 

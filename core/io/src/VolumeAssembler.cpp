@@ -22,7 +22,10 @@ std::string mib(std::size_t bytes) {
     return s.str();
 }
 
-glm::ivec3 reducedDims(glm::ivec3 size, glm::ivec3 f) { return (size + f - 1) / f; }
+// ceil(size / f) per axis, without the overflow of size + f - 1 near INT_MAX.
+glm::ivec3 reducedDims(glm::ivec3 size, glm::ivec3 f) {
+    return size / f + glm::ivec3(glm::notEqual(size % f, glm::ivec3(0)));
+}
 
 // Bytes of a grid, saturating instead of overflowing.
 std::size_t bytesOf(glm::ivec3 d, std::size_t bpv) {
