@@ -263,6 +263,18 @@ TEST(FuzzRegression, ParserExceptionsBecomeErrorsNamingTheFile) {
         test::errorOf(DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-jpeg-tem.dcm");
     EXPECT_TRUE(test::contains(tem, "fuzz-dicom-jpeg-tem.dcm")) << tem;
     EXPECT_TRUE(test::contains(tem, "TEM marker")) << tem;
+
+    // An enhanced multi-frame file whose frame positions jump by 5e13 mm: counting the
+    // "missing" slices overflowed an int (UBSan, found by exploring fuzz_dicom). Refused as
+    // irregular, and with resampling allowed, as a grid no memory holds.
+    LoadRequest gap;
+    gap.path = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-dicom-huge-gap.dcm";
+    std::string e = test::errorOf(gap);
+    EXPECT_TRUE(test::contains(e, "fuzz-dicom-huge-gap.dcm: non-uniform slice spacing")) << e;
+    gap.resampleIrregularSpacing = true;
+    e = test::errorOf(gap);
+    EXPECT_TRUE(test::contains(e, "fuzz-dicom-huge-gap.dcm")) << e;
+    EXPECT_TRUE(test::contains(e, "a uniform grid 5 mm apart would need 1e+13 slices")) << e;
 }
 
 }  // namespace

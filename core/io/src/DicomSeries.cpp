@@ -13,6 +13,8 @@ namespace diaphane::io {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// The most slices (or pixels of in-plane shift) a resampled grid may have.
+constexpr double kMaxGridSlices = 65536.0;
 
 std::string fmt(double v, int precision = 4) {
     std::ostringstream s;
@@ -245,7 +247,7 @@ SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& po
             uniform = false;
             const double ratio = dk / dz;
             const double r = std::round(ratio);
-            if (r >= 2 && std::abs(dk - r * dz) <= tol * r) {
+            if (r >= 2 && r <= kMaxGridSlices && std::abs(dk - r * dz) <= tol * r) {
                 missing += int(r) - 1;
                 if (firstGap.empty()) {
                     firstGap = "a gap of " + fmt(dk) + " mm between " + where(k - 1) + " and " +
@@ -311,9 +313,24 @@ SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& po
 
     // Output grid. Shifts extend it so every slice fits; output (i, j) of slice k samples input
     // (i + lo - shift_k).
-    const glm::ivec2 extra(int(std::ceil(hi.x - lo.x - 1e-6)), int(std::ceil(hi.y - lo.y - 1e-6)));
+    // Positions far apart for their spacing would ask for grids no memory holds; say so before
+    // any integer is computed from them.
+    const glm::dvec2 spread = hi - lo;
+    if (!(spread.x <= kMaxGridSlices && spread.y <= kMaxGridSlices)) {
+        throw Error(subject, "the slices are shifted in-plane by up to " +
+                                 fmt(std::max(spread.x, spread.y)) +
+                                 " pixels; no grid can hold them");
+    }
+    const glm::ivec2 extra(int(std::ceil(spread.x - 1e-6)), int(std::ceil(spread.y - 1e-6)));
     int nz = n;
-    if (!uniform) nz = int(std::lround((sAt(n - 1) - sAt(0)) / dz)) + 1;
+    if (!uniform) {
+        const double slices = std::round((sAt(n - 1) - sAt(0)) / dz) + 1.0;
+        if (!(slices <= kMaxGridSlices)) {
+            throw Error(subject, irregular + ": a uniform grid " + fmt(dz) +
+                                     " mm apart would need " + fmt(slices) + " slices");
+        }
+        nz = int(slices);
+    }
     g.grid.dims = {f0.columns + extra.x, f0.rows + extra.y, nz};
     g.grid.spacing = {ps.x, ps.y, dz};
     g.grid.direction = glm::dmat3(row, col, normal);
