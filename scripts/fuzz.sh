@@ -34,7 +34,8 @@ build-fuzz/tests/fuzz/diaphane_fuzz_seeds build-fuzz/seeds
 mkdir -p build-fuzz/artifacts
 pydicom=/usr/lib/python3/dist-packages/pydicom/data/test_files
 
-# Inputs per target in the fixed run: about a minute each on a 2-core machine.
+# Inputs per target in the fixed run: dicom and nrrd about 45 s each, slices about 10 s on a
+# 2-core machine (slices slows sharply past 30000: 100000 took 4 min).
 declare -A runs=([dicom]=12000 [nrrd]=250000 [slices]=30000)
 for target in dicom nrrd slices; do
     inputs=()
