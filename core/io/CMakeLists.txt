@@ -12,6 +12,7 @@ add_library(diaphane_io STATIC
     src/BackgroundMask.cpp
     src/ByteSource.cpp
     src/DicomFile.cpp
+    src/DicomFragments.cpp
     src/DicomLoader.cpp
     src/DicomPixels.cpp
     src/DicomRle.cpp

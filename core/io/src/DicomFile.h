@@ -1,7 +1,8 @@
 #pragma once
 // Reading DICOM files through DCMTK: headers into DicomFrame records, pixel data of selected
 // frames into host-order sample buffers (RLE by DicomRle, JPEG and JPEG-LS through DCMTK's
-// codecs and JPEG 2000 through OpenJPEG). DCMTK types stay inside DicomFile.cpp.
+// codecs and JPEG 2000 through OpenJPEG). DCMTK types stay inside DicomFile.cpp and
+// DicomFragments.*.
 
 #include <cstdint>
 #include <functional>

@@ -13,8 +13,8 @@ namespace diaphane::io {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// The most slices (or pixels of in-plane shift) a resampled grid may have.
-constexpr double kMaxGridSlices = 65536.0;
+// The most slices, or pixels of in-plane shift, a resampled grid may have.
+constexpr double kMaxGridExtent = 65536.0;
 
 std::string fmt(double v, int precision = 4) {
     std::ostringstream s;
@@ -247,7 +247,7 @@ SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& po
             uniform = false;
             const double ratio = dk / dz;
             const double r = std::round(ratio);
-            if (r >= 2 && r <= kMaxGridSlices && std::abs(dk - r * dz) <= tol * r) {
+            if (r >= 2 && r <= kMaxGridExtent && std::abs(dk - r * dz) <= tol * r) {
                 missing += int(r) - 1;
                 if (firstGap.empty()) {
                     firstGap = "a gap of " + fmt(dk) + " mm between " + where(k - 1) + " and " +
@@ -316,7 +316,7 @@ SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& po
     // Positions far apart for their spacing would ask for grids no memory holds; say so before
     // any integer is computed from them.
     const glm::dvec2 spread = hi - lo;
-    if (!(spread.x <= kMaxGridSlices && spread.y <= kMaxGridSlices)) {
+    if (!(spread.x <= kMaxGridExtent && spread.y <= kMaxGridExtent)) {
         throw Error(subject, "the slices are shifted in-plane by up to " +
                                  fmt(std::max(spread.x, spread.y)) +
                                  " pixels; no grid can hold them");
@@ -325,7 +325,7 @@ SliceGeometry analyzeGeometry(const SeriesGroup& group, const GeometryPolicy& po
     int nz = n;
     if (!uniform) {
         const double slices = std::round((sAt(n - 1) - sAt(0)) / dz) + 1.0;
-        if (!(slices <= kMaxGridSlices)) {
+        if (!(slices <= kMaxGridExtent)) {
             throw Error(subject, irregular + ": a uniform grid " + fmt(dz) +
                                      " mm apart would need " + fmt(slices) + " slices");
         }
