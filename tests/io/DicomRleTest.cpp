@@ -104,15 +104,14 @@ TEST(DicomRle, MalformedDataIsRefusedWithAReason) {
     EXPECT_NE(errorOf(good, 3, 1, 1).find("test.dcm"), std::string::npos);
 }
 
-TEST(DicomRle, EveryTruncationOfAValidFrameIsAnErrorOrTheFrame) {
+TEST(DicomRle, EveryTruncationOfAValidFrameIsAnError) {
+    // R: 1 2 3 then 4 x4 (one past the frame); G: 5 then 6 x5; B: 7 x7 (one past).
     const Bytes full = frame({{0x02, 1, 2, 3, 0xFD, 4}, {0x00, 5, 0xFC, 6}, {0xFA, 7}});
-    const Bytes expected = decode(full, 6, 3, 1);
+    EXPECT_EQ(decode(full, 6, 3, 1), (Bytes{1, 5, 7, 2, 6, 7, 3, 6, 7, 4, 6, 7, 4, 6, 7, 4, 6, 7}));
+    // Cut anywhere, the header, an offset or the last segment's run no longer fits.
     for (std::size_t n = 0; n < full.size(); ++n) {
         const Bytes part(full.begin(), full.begin() + std::ptrdiff_t(n));
-        try {
-            EXPECT_EQ(decode(part, 6, 3, 1), expected) << n;
-        } catch (const Error&) {
-        }
+        EXPECT_THROW((void)decode(part, 6, 3, 1), Error) << n << " bytes";
     }
 }
 
