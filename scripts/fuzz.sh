@@ -52,11 +52,21 @@ for target in dicom nrrd slices; do
     fi
     inputs+=("build-fuzz/seeds/$target")
     if [ "$target" = dicom ] && [ -d "$pydicom" ]; then inputs+=("$pydicom"); fi
+    # The whole log stays in build-fuzz/; a failure prints its report from the first line of
+    # the sanitizer's or libFuzzer's message, so the top of the stack is not cut off.
+    log="build-fuzz/$target.log"
+    status=0
     LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp \
     ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
         "build-fuzz/tests/fuzz/fuzz_$target" "${limit[@]}" \
         -rss_limit_mb=2048 -malloc_limit_mb=8192 -max_len=262144 -timeout=20 \
         -print_final_stats=1 \
         -artifact_prefix="build-fuzz/artifacts/$target-" \
-        "${inputs[@]}" 2>&1 | tail -n 25
+        "${inputs[@]}" >"$log" 2>&1 || status=$?
+    if [ "$status" -ne 0 ]; then
+        echo "fuzz_$target failed (exit $status); report from $log:"
+        sed -n '/ERROR\|runtime error\|ALARM/,$p' "$log" | head -n 150
+        exit "$status"
+    fi
+    echo "fuzz_$target: $(grep -E '^Done' "$log" || echo 'done')"
 done
