@@ -130,9 +130,9 @@ void SceneRun::run() {
     sum_.casterSetupMs = msSince(setupStart);
 
     base_.threads = c_.threads;
-    unlit_ = base_;
-    unlit_.method = Method::Unlit;
-    unlitFrame_ = frameOf(unlit_);
+    RenderSettings unlit = base_;
+    unlit.method = Method::Unlit;
+    unlitFrame_ = frameOf(unlit);
 
     plainMethods();
     perSampleTemplates();

@@ -55,7 +55,7 @@ private:
     Reference ref_;
     std::vector<std::pair<std::string, Image>> tiles_;
     std::unique_ptr<CpuRayCaster> caster_;
-    RenderSettings base_, unlit_;
+    RenderSettings base_;
     std::function<void(int)> unlitFrame_;
     Image templatesImage_;      ///< per-sample templates at the defaults
     double templatesMs_ = 0.0;  ///< and their median frame time
