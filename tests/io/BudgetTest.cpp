@@ -18,6 +18,21 @@
 namespace diaphane::test {
 namespace {
 
+// Found by fuzz_nrrd: an ASCII NRRD of a few hundred bytes declaring 4 x 30000000 x 2 voxels.
+// Under a 64 MiB budget the volume would be downsampled, but reading one 480 MB source slice
+// was not budgeted; it is now refused before any slice buffer exists.
+TEST(Budget, ASliceLargerThanTheBudgetIsRefused) {
+    io::LoadRequest r;
+    r.path = DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-nrrd-huge-slice.nrrd";
+    r.memoryBudgetBytes = std::size_t(64) << 20;
+    const std::string e = errorOf(r);
+    EXPECT_TRUE(contains(e, "fuzz-nrrd-huge-slice.nrrd")) << e;
+    EXPECT_TRUE(contains(e,
+                         "one 4x30000000 slice needs 458 MiB to read, more than the 64 MiB "
+                         "memory budget"))
+        << e;
+}
+
 TEST(Budget, LidcDownsampledByABoxFilterToFit) {
     REQUIRE_DATA(dir, "lidc_idri_0314_ct_subset");
     const io::LoadedVolume full = load(dir);

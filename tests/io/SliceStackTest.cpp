@@ -98,6 +98,11 @@ TEST_F(Stack, ImpossibleSizesInTinyFilesAreRefusedBeforeAllocating) {
     for (const char* name : {"s1.jpg", "s2.jpg"})
         std::filesystem::copy_file(data + "fuzz-slices-huge-jpeg.jpg", path(name));
     r.stack.maskBackground = true;
+    // Under the default 4 GiB budget the slice alone is too big to read; with room for it,
+    // the JPEG header is seen to be impossible for the file's size.
+    e = errorOf(r);
+    EXPECT_TRUE(contains(e, "one 8200x64016 slice needs")) << e;
+    r.memoryBudgetBytes = std::size_t(16) << 30;
     e = errorOf(r);
     EXPECT_TRUE(contains(e,
                          "s1.jpg: corrupt JPEG: the header declares 8200x64016 pixels, more "

@@ -154,6 +154,16 @@ VolumeAssembler::VolumeAssembler(const SourceGrid& grid, ScalarType type, const 
 void VolumeAssembler::allocate(std::size_t budgetBytes) {
     const SourceGrid& grid = grid_;
     channels_ = type_ == ScalarType::RGB8 ? 3 : 1;
+    // Every reader hands over whole source slices as floats: one slice must fit the budget
+    // too, or a small file declaring a huge slice costs that much before its data runs out
+    // (found by fuzz_nrrd: a 480 MB slice buffer under a 64 MiB budget).
+    const std::size_t sliceBytes = std::size_t(grid.dims.x) * std::size_t(grid.dims.y) *
+                                   sizeof(float) * std::size_t(channels_);
+    if (sliceBytes > std::max(budgetBytes, std::size_t(1) << 20)) {
+        throw Error(subject_, "one " + std::to_string(grid.dims.x) + "x" +
+                                  std::to_string(grid.dims.y) + " slice needs " + mib(sliceBytes) +
+                                  " to read, more than the " + mib(budgetBytes) + " memory budget");
+    }
     try {
         volume_ = std::make_shared<Volume>(plan_.targetDims, type_,
                                            std::max(budgetBytes, bytesPerVoxel(type_)));
