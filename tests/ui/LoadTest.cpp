@@ -6,6 +6,7 @@
 #include <QAbstractButton>
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
@@ -115,6 +116,7 @@ TEST_F(LoadTest, ABadFileShowsWhyAndLeavesTheSceneUntouched) {
     EXPECT_GT(text.size(), QStringLiteral("Could not open broken.nrrd: .").size() + 5)
         << "and a reason: " << text.toStdString();
     EXPECT_TRUE(box->detailedText().contains(bad)) << box->detailedText().toStdString();
+    test::screenshot(QStringLiteral("18-6-bad-file"));
 
     EXPECT_EQ(doc->scene().volume, volumeBefore) << "the scene is untouched";
     EXPECT_EQ(doc->volumeSerial(), serialBefore);
@@ -136,6 +138,60 @@ TEST_F(LoadTest, ABadFileShowsWhyAndLeavesTheSceneUntouched) {
     ASSERT_TRUE(opener->errorDialog());
     EXPECT_TRUE(opener->errorDialog()->text().contains(QStringLiteral("broken.nrrd")));
     EXPECT_EQ(doc->scene().volume, volumeBefore);
+    QDir(dir).removeRecursively();
+}
+
+// The error dialog of a file whose cause is in the file itself names that file and the cause:
+// colour slices of different sizes name the odd slices and their sizes; an NRRD whose sizes
+// disagree with its payload names the header and the bytes actually missing.
+TEST_F(LoadTest, ErrorDialogsNameTheFileAndTheCause) {
+    const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-error-cause"));
+    const QString stack = QDir(dir).filePath(QStringLiteral("stack"));
+    QDir().mkpath(stack);
+    for (int k = 0; k < 4; ++k) {
+        QImage slice(k == 2 ? QSize(40, 30) : QSize(32, 32), QImage::Format_RGB888);
+        slice.fill(QColor(180, 90, 60));
+        ASSERT_TRUE(slice.save(QDir(stack).filePath(QStringLiteral("s%1.png").arg(k))));
+    }
+    {
+        QFile spacing(QDir(stack).filePath(QStringLiteral("spacing.txt")));
+        ASSERT_TRUE(spacing.open(QIODevice::WriteOnly));
+        spacing.write("1 1 1\n");
+    }
+    const QString nrrd = QDir(dir).filePath(QStringLiteral("short.nrrd"));
+    {
+        QFile f(nrrd);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(
+            "NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 64\nencoding: raw\n"
+            "endian: little\n\n");
+        f.write(QByteArray(64 * 64 * 2 * 10, '\0'));  // 10 of 64 slices
+    }
+    OpenController* opener = window_->opener();
+    QSignalSpy failed(opener, &OpenController::failed);
+    const auto dialogFor = [&](const QString& path, io::VolumeFormat format, const char* shot) {
+        const int before = int(failed.count());
+        opener->openPath(path, format);
+        EXPECT_TRUE(test::waitFor([&] { return failed.count() > before; }, 30000)) << shot;
+        QMessageBox* box = opener->errorDialog();
+        if (!box) return QString();
+        test::screenshot(QString::fromLatin1(shot));
+        const QString text = box->text() + QLatin1Char('\n') + box->informativeText();
+        box->close();
+        return text;
+    };
+
+    const QString sizes = dialogFor(stack, io::VolumeFormat::SliceStack, "18-7-slice-sizes");
+    EXPECT_TRUE(sizes.contains(QStringLiteral("differ in size"))) << sizes.toStdString();
+    EXPECT_TRUE(sizes.contains(QStringLiteral("s2.png"))) << "names the odd slice";
+    EXPECT_TRUE(sizes.contains(QStringLiteral("40x30"))) << sizes.toStdString();
+    EXPECT_FALSE(sizes.contains(QStringLiteral("memory budget"))) << sizes.toStdString();
+
+    const QString shortText = dialogFor(nrrd, io::VolumeFormat::Nrrd, "18-8-nrrd-short");
+    EXPECT_TRUE(shortText.contains(QStringLiteral("short.nrrd"))) << shortText.toStdString();
+    // 54 slices of 8 KiB are missing: 442,368 bytes, not one slice's 8192.
+    EXPECT_TRUE(shortText.contains(QStringLiteral("442368 bytes"))) << shortText.toStdString();
+    EXPECT_FALSE(shortText.contains(QStringLiteral("8192 bytes"))) << shortText.toStdString();
     QDir(dir).removeRecursively();
 }
 
@@ -180,6 +236,7 @@ TEST_F(LoadTest, ADamagedSliceIsNamedAndResampledOnlyWhenTheUserAgrees) {
     ASSERT_TRUE(test::waitFor([&] { return box->isVisible(); }));
     EXPECT_TRUE(box->text().contains(QStringLiteral("z2.dcm is damaged")))
         << box->text().toStdString();
+    test::screenshot(QStringLiteral("18-9-damaged-slice"));
     EXPECT_FALSE(box->text().contains(QStringLiteral("allow resampling"))) << "no CLI hint";
     EXPECT_TRUE(box->informativeText().contains(QStringLiteral("interpolating")))
         << box->informativeText().toStdString();
@@ -206,6 +263,7 @@ TEST_F(LoadTest, ADamagedSliceIsNamedAndResampledOnlyWhenTheUserAgrees) {
     EXPECT_TRUE(panel.contains(QStringLiteral("z2.dcm is damaged"))) << panel.toStdString();
     EXPECT_TRUE(panel.contains(QStringLiteral("interpolated from its neighbours")))
         << panel.toStdString();
+    test::screenshot(QStringLiteral("18-10-damaged-slice-resampled"));
     EXPECT_TRUE(opener->currentRequest().resampleIrregularSpacing)
         << "a project saved now reopens with the same resampling";
     QDir(dir).removeRecursively();
