@@ -32,6 +32,7 @@ add_library(diaphane_io STATIC
     src/LabelVolume.cpp
     src/MetaImageReader.cpp
     src/NiftiReader.cpp
+    src/MghReader.cpp
     src/NrrdReader.cpp
     src/PayloadFiles.cpp
     src/Progress.cpp

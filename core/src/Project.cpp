@@ -31,8 +31,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The readers that the io bridge maps to io::VolumeFormat (raw needs a layout a project does
 // not carry, so it is not offered).
 const std::vector<std::string>& formatNames() {
-    static const std::vector<std::string> kNames = {"auto", "dicom",     "slices",
-                                                    "nrrd", "metaimage", "nifti"};
+    static const std::vector<std::string> kNames = {"auto",      "dicom", "slices", "nrrd",
+                                                    "metaimage", "nifti", "mgh"};
     return kNames;
 }
 

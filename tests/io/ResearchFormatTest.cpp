@@ -41,6 +41,68 @@ TEST(ResearchFormats, I2niiDicomMhaAndNrrdAgreeInWorldSpace) {
     EXPECT_EQ(dicom.volume->valueRange(), glm::dvec2(0.0, 6690.0));
 }
 
+// FreeSurfer's MGZ of the same EPI volume (written by 3D Slicer): the same voxels at the same
+// world positions as the MetaImage, read through the RAS of its centre voxel.
+TEST(ResearchFormats, I2niiMgzAgreesWithTheMetaImageInWorldSpace) {
+    REQUIRE_DATA(dir, "i2nii_format_zoo");
+    const io::LoadedVolume mha = load(dir + "/mha.mha");
+    const io::LoadedVolume mgz = load(dir + "/mgh.mgz");
+    EXPECT_EQ(mgz.metadata.format, io::VolumeFormat::Mgh);
+    EXPECT_FALSE(mgz.metadata.orientationAssumed);
+    ASSERT_EQ(mgz.volume->dims(), glm::ivec3(64, 64, 37));
+    EXPECT_EQ(mgz.volume->type(), ScalarType::Int16);
+    EXPECT_NEAR(mgz.volume->spacing().x, 3.4375, 1e-5);
+    EXPECT_NEAR(mgz.volume->spacing().z, 3.8, 1e-5);
+    std::size_t compared = 0;
+    EXPECT_EQ(worldMismatches(*mha.volume, *mgz.volume, 0.0, &compared, 1e-2), 0u);
+    EXPECT_EQ(compared, mha.volume->voxelCount());
+    EXPECT_EQ(mgz.volume->valueRange(), mha.volume->valueRange());
+}
+
+// A hand-written .mgh: big-endian floats, no RAS (FreeSurfer's coronal default, with a warning),
+// two frames (the first is loaded, with a warning); a short file names the missing bytes.
+TEST(ResearchFormats, MghWithoutRasAndFramesAndAShortFile) {
+    const std::string dir = makeTempDir("mgh");
+    const glm::ivec3 dims(3, 4, 5);
+    std::vector<std::uint8_t> bytes(284, 0);
+    const auto put32 = [&](std::size_t at, std::uint32_t v) {
+        for (int b = 0; b < 4; ++b) bytes[at + std::size_t(b)] = std::uint8_t(v >> (24 - 8 * b));
+    };
+    put32(0, 1);
+    put32(4, 3), put32(8, 4), put32(12, 5), put32(16, 2);
+    put32(20, 3);  // float
+    for (int f = 0; f < 2; ++f) {
+        for (int i = 0; i < dims.x * dims.y * dims.z; ++i) {
+            const float v = float(i) * 0.5f + float(f) * 1000.0f;
+            std::uint32_t u;
+            std::memcpy(&u, &v, 4);
+            bytes.resize(bytes.size() + 4);
+            put32(bytes.size() - 4, u);
+        }
+    }
+    writeBytes(dir + "/a.mgh", bytes);
+    const io::LoadedVolume v = load(dir + "/a.mgh");
+    ASSERT_EQ(v.volume->dims(), dims);
+    EXPECT_FLOAT_EQ(v.volume->scalar(2, 3, 4), float(2 + 3 * 3 + 4 * 12) * 0.5f) << "frame 1";
+    EXPECT_TRUE(v.metadata.orientationAssumed);
+    ASSERT_EQ(v.metadata.warnings.size(), 2u);
+    EXPECT_TRUE(contains(v.metadata.warnings[0], "2 frames; the first was loaded"));
+    EXPECT_TRUE(contains(v.metadata.warnings[1], "coronal default"));
+    // Coronal: the voxel's j axis runs toward inferior (-S), k toward anterior (-P in LPS).
+    const glm::dvec3 dj = v.volume->worldFromVoxel(glm::dvec3(0, 1, 0)) -
+                          v.volume->worldFromVoxel(glm::dvec3(0, 0, 0));
+    EXPECT_NEAR(dj.z, -1.0, 1e-9);
+    bytes.resize(284 + 100);
+    writeBytes(dir + "/short.mgh", bytes);
+    try {
+        load(dir + "/short.mgh");
+        ADD_FAILURE() << "a short file must be refused";
+    } catch (const Error& e) {
+        EXPECT_TRUE(contains(e.what(), "short.mgh")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "missing")) << e.what();
+    }
+}
+
 TEST(ResearchFormats, StanfordHeadNrrdAndMhdReadTheSameBigEndianSlices) {
     REQUIRE_DATA(dir, "stanford_cthead");
     const io::LoadedVolume nrrd = load(dir + "/CThead.nhdr");

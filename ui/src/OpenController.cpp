@@ -28,10 +28,11 @@ void OpenController::openDicomFolderDialog() {
 }
 
 void OpenController::openFileDialog() {
-    const QString file = QFileDialog::getOpenFileName(
-        parent_, tr("Open volume"), RecentFiles::lastFolder(),
-        tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.DCM *.ima *.h5 "
-           "*.xml);;All files (*)"));
+    const QString file =
+        QFileDialog::getOpenFileName(parent_, tr("Open volume"), RecentFiles::lastFolder(),
+                                     tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr "
+                                        "*.mgh *.mgz *.dcm *.DCM *.ima *.h5 "
+                                        "*.xml);;All files (*)"));
     if (!file.isEmpty()) openPath(file);
 }
 
@@ -51,9 +52,10 @@ void OpenController::openLabelVolumeDialog() {
                      "first (the demo phantom has no source grid)"));
         return;
     }
-    const QString file = QFileDialog::getOpenFileName(
-        parent_, tr("Open label volume"), RecentFiles::lastFolder(),
-        tr("Label maps (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr);;All files (*)"));
+    const QString file =
+        QFileDialog::getOpenFileName(parent_, tr("Open label volume"), RecentFiles::lastFolder(),
+                                     tr("Label maps (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz "
+                                        "*.hdr *.mgh *.mgz);;All files (*)"));
     if (!file.isEmpty()) openLabelVolume(file);
 }
 

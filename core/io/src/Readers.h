@@ -12,6 +12,8 @@ namespace diaphane::io {
 LoadedVolume loadNrrd(const std::string& path, LoadContext& context);
 LoadedVolume loadMetaImage(const std::string& path, LoadContext& context);
 LoadedVolume loadNifti(const std::string& path, LoadContext& context);
+/// FreeSurfer MGH/MGZ.
+LoadedVolume loadMgh(const std::string& path, LoadContext& context);
 LoadedVolume loadRaw(const std::string& path, LoadContext& context);
 /// A brick store (.h5 or its BDV .xml): the finest level that fits the memory budget.
 LoadedVolume loadBrickStore(const std::string& path, LoadContext& context);

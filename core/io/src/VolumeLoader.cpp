@@ -46,6 +46,7 @@ VolumeFormat detectFile(const std::string& path) {
     if (ext == ".mha" || ext == ".mhd") return VolumeFormat::MetaImage;
     if (ext == ".nii" || dext == ".nii.gz" || ext == ".hdr" || dext == ".hdr.gz")
         return VolumeFormat::Nifti;
+    if (ext == ".mgh" || ext == ".mgz" || dext == ".mgh.gz") return VolumeFormat::Mgh;
     if (isImageExtension(ext)) return VolumeFormat::SliceStack;
     if (ext == ".dcm" || ext == ".dicom" || ext == ".ima") return VolumeFormat::Dicom;
     if (ext == ".h5" || ext == ".hdf5" || ext == ".hdf") return VolumeFormat::BrickStore;
@@ -73,7 +74,8 @@ VolumeFormat detectFile(const std::string& path) {
         lower.find("elementdatafile") != std::string::npos)
         return VolumeFormat::MetaImage;
     if (prefix.empty()) throw Error(path, "is empty or cannot be read");
-    throw Error(path, "unrecognised file format (not DICOM, NRRD, MetaImage, NIfTI or an image)");
+    throw Error(path,
+                "unrecognised file format (not DICOM, NRRD, MetaImage, NIfTI, MGH or an image)");
 }
 
 LoadedVolume dispatch(VolumeFormat format, LoadContext& ctx) {
@@ -93,6 +95,8 @@ LoadedVolume dispatch(VolumeFormat format, LoadContext& ctx) {
             return loadRaw(r.path, ctx);
         case VolumeFormat::BrickStore:
             return loadBrickStore(r.path, ctx);
+        case VolumeFormat::Mgh:
+            return loadMgh(r.path, ctx);
         case VolumeFormat::Auto:
             break;
     }
@@ -167,6 +171,8 @@ std::string_view formatName(VolumeFormat f) {
             return "raw";
         case VolumeFormat::BrickStore:
             return "store";
+        case VolumeFormat::Mgh:
+            return "mgh";
     }
     return "?";
 }
@@ -174,7 +180,7 @@ std::string_view formatName(VolumeFormat f) {
 std::optional<VolumeFormat> formatFromName(std::string_view name) {
     for (VolumeFormat f : {VolumeFormat::Auto, VolumeFormat::Dicom, VolumeFormat::SliceStack,
                            VolumeFormat::Nrrd, VolumeFormat::MetaImage, VolumeFormat::Nifti,
-                           VolumeFormat::Raw, VolumeFormat::BrickStore}) {
+                           VolumeFormat::Raw, VolumeFormat::BrickStore, VolumeFormat::Mgh}) {
         if (formatName(f) == name) return f;
     }
     return std::nullopt;

@@ -15,10 +15,11 @@ enum class VolumeFormat {
     Nifti,       ///< .nii, .nii.gz, or .hdr/.img pairs
     Raw,         ///< headerless binary with the layout given in LoadRequest::raw
     BrickStore,  ///< a bricked multi-resolution HDF5 store (.h5) or the BigDataViewer .xml of one
+    Mgh,         ///< FreeSurfer .mgh, or .mgz (gzip)
 };
 
 std::string_view formatName(VolumeFormat format);
-/// Inverse of formatName ("dicom", "slices", "nrrd", "metaimage", "nifti", "raw", "store",
+/// Inverse of formatName ("dicom", "slices", "nrrd", "metaimage", "nifti", "raw", "store", "mgh",
 /// "auto").
 std::optional<VolumeFormat> formatFromName(std::string_view name);
 
