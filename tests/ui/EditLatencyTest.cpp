@@ -68,7 +68,8 @@ protected:
     }
 
     /// Runs `edit` on an idle, up-to-date view and follows the frames it causes.
-    EditOutcome follow(const std::function<void()>& edit) {
+    /// With DIAPHANE_SCREENSHOT_DIR set, `shot` names a screenshot of the first frame.
+    EditOutcome follow(const std::function<void()>& edit, const QString& shot = {}) {
         ViewportWidget* view = window_->viewport();
         EditOutcome out;
         const quint64 before = view->lastFrame().requestId;
@@ -86,6 +87,7 @@ protected:
         const bool first = test::waitFor([&] { return out.firstFrameMs >= 0; }, 600000);
         QObject::disconnect(c);
         EXPECT_TRUE(first) << "no frame of the edited scene";
+        if (first && !shot.isEmpty()) test::screenshot(shot);
         EXPECT_TRUE(test::waitForViewport(view, 600000));
         out.fullFrameMs = double(clock.nsecsElapsed()) / 1e6;
         return out;
@@ -135,7 +137,8 @@ TEST_F(EditLatencyTest, APresetAndAnOpacityOfZeroShowAtOnceThenRefine) {
     }
     ASSERT_NE(apply, nullptr);
     const int undoBefore = doc->undoStack()->count();
-    const EditOutcome preset = follow([&] { QTest::mouseClick(apply, Qt::LeftButton); });
+    const EditOutcome preset = follow([&] { QTest::mouseClick(apply, Qt::LeftButton); },
+                                      QStringLiteral("18-11-preset-preview"));
     EXPECT_EQ(doc->undoStack()->count(), undoBefore + 1) << "the preset is one edit";
     expectPreviewThenFull(preset, "CT lungs preset");
 
@@ -143,7 +146,8 @@ TEST_F(EditLatencyTest, APresetAndAnOpacityOfZeroShowAtOnceThenRefine) {
     ASSERT_FALSE(doc->scene().materials.empty());
     QDoubleSpinBox* opacity = window_->materialPanel()->opacityBox();
     const EditOutcome zero =
-        follow([&] { test::typeInto(opacity, QStringLiteral("0"), 20, test::Commit::Enter); });
+        follow([&] { test::typeInto(opacity, QStringLiteral("0"), 20, test::Commit::Enter); },
+               QStringLiteral("18-12-opacity-preview"));
     expectPreviewThenFull(zero, "opacity 0");
 }
 

@@ -69,6 +69,10 @@ TEST(ProjectUnits, TheCtUnitsAndModalitySurviveSavingAndReopening) {
     EXPECT_EQ(after.title, QStringLiteral("chest.diaphane")) << "the project names the window";
     const QString readout = hoverReadout(canvas);
     EXPECT_TRUE(readout.contains(QStringLiteral(" HU"))) << readout.toStdString();
+    if (!qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
+        EXPECT_TRUE(test::waitForViewport(window.viewport(), 300000));
+        test::screenshot(QStringLiteral("18-14-hu-after-reopening"));
+    }
 }
 
 TEST(ProjectUnits, APhantomProjectKeepsItsUnitsToo) {

@@ -16,6 +16,7 @@
 #include <QToolButton>
 
 #include "UiTestSupport.h"
+#include "core/Methods.h"
 #include "support/TestSupport.h"
 #include "ui/CropClipPanel.h"
 #include "ui/DataInfoPanel.h"
@@ -126,6 +127,80 @@ TEST(Screenshots, LayoutClippingPlaneAndAxisControls) {
     window->dataInfoPanel()->axesWidget()->flipButton(2)->click();
     ASSERT_TRUE(test::waitForViewport(window->viewport(), 300000));
     EXPECT_FALSE(test::screenshot(QStringLiteral("18-5-flipped-upright")).isEmpty());
+}
+
+// Issue 17's look at real data as a user meets it (run with -screen 0 1280x800x24): the demo
+// window with every CPU ray-casting method, then every real volume in ../shared/data at
+// default settings (the preset, method and light the scene builder picks).
+TEST(Screenshots, TheDemoWithEveryMethodAndEveryRealVolume) {
+    if (qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
+        GTEST_SKIP() << "set DIAPHANE_SCREENSHOT_DIR to take screenshots";
+    }
+    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+    QSettings().clear();
+    MainWindow::Options options;
+    options.restoreLayout = false;
+    options.gpuPolicy = ViewportWidget::GpuPolicy::Never;
+    MainWindow window(options);
+    window.move(0, 0);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ASSERT_TRUE(test::waitForViewport(window.viewport(), 900000));
+    SceneDocument* doc = window.document();
+    const RenderSettings initial = doc->renderSettings();
+    for (const MethodInfo& m : methods()) {
+        if (!m.cpu || !m.rayCast) continue;
+        RenderSettings s = initial;
+        s.method = m.method;
+        doc->setRenderSettings(s, QStringLiteral("method"));
+        ASSERT_TRUE(test::waitForViewport(window.viewport(), 900000)) << m.name;
+        test::screenshot(QStringLiteral("17-demo-") +
+                         QString::fromUtf8(m.name.data(), qsizetype(m.name.size())));
+    }
+    doc->setRenderSettings(initial, QStringLiteral("method"));
+
+    const auto root = diaphane::test::testDataRoot();
+    if (!root) return;
+    const QDir data(QString::fromStdString(*root));
+    struct Real {
+        const char* shot;
+        const char* path;
+        io::VolumeFormat format;
+    };
+    const Real reals[] = {
+        {"lidc-chest-ct", "lidc_idri_0314_ct_subset", io::VolumeFormat::Dicom},
+        {"totalseg-ct-j2k", "totalseg_example/example_ct_dicom", io::VolumeFormat::Dicom},
+        {"totalseg-ct-nifti", "totalseg_example/example_ct_sm.nii.gz", io::VolumeFormat::Auto},
+        {"totalseg-mr-nifti", "totalseg_example/example_mr_sm.nii.gz", io::VolumeFormat::Auto},
+        {"totalseg-labels", "totalseg_example/example_seg_dicom.nii.gz", io::VolumeFormat::Auto},
+        {"stanford-ct-head", "stanford_cthead/CThead.nhdr", io::VolumeFormat::Auto},
+        {"seg3d-tooth", "seg3d_tooth_and_masks/tooth.nhdr", io::VolumeFormat::Auto},
+        {"seg3d-brain-skull", "seg3d_tooth_and_masks/BrainSkull.nrrd", io::VolumeFormat::Auto},
+        {"pyradiomics-brain-mr", "pyradiomics_nrrd/brain1_image.nrrd", io::VolumeFormat::Auto},
+        {"pyradiomics-prostate", "pyradiomics_nrrd/prostate_phantom_subvolume.nrrd",
+         io::VolumeFormat::Auto},
+        {"i2nii-epi-mr", "i2nii_format_zoo/mha.mha", io::VolumeFormat::Auto},
+        {"dicom2nifti-mr-rle", "dicom2nifti_tests/generic/compressed_rle/001",
+         io::VolumeFormat::Dicom},
+    };
+    OpenController* opener = window.opener();
+    for (const Real& r : reals) {
+        const QString path = data.filePath(QString::fromLatin1(r.path));
+        if (!QFileInfo::exists(path)) continue;
+        QSignalSpy loaded(opener, &OpenController::loaded);
+        QSignalSpy failed(opener, &OpenController::failed);
+        opener->openPath(path, r.format);
+        ASSERT_TRUE(test::waitFor([&] { return loaded.count() + failed.count() > 0; }, 300000))
+            << r.path;
+        if (failed.count() > 0) {
+            test::screenshot(QStringLiteral("17-refused-") + QString::fromLatin1(r.shot));
+            if (opener->errorDialog()) opener->errorDialog()->close();
+            ADD_FAILURE() << r.path << " was refused";
+            continue;
+        }
+        EXPECT_TRUE(test::waitForViewport(window.viewport(), 900000)) << r.path;
+        test::screenshot(QStringLiteral("17-") + QString::fromLatin1(r.shot));
+    }
 }
 
 }  // namespace

@@ -167,6 +167,7 @@ TEST_F(TypedInputTest, LightIntensityTakesTypedDecimalsAtAnyTypingSpeed) {
     ASSERT_TRUE(box);
     typeInto(box, QStringLiteral("0.45"), kSlowKeyMs, Commit::Enter);
     EXPECT_FLOAT_EQ(intensity(), 0.45f) << "was 0.00: the light went off";
+    test::screenshot(QStringLiteral("18-13-typed-intensity"));
     EXPECT_EQ(box->text(), QStringLiteral("0.45"));
     typeInto(box, QStringLiteral("0.5"), kFastKeyMs, Commit::Enter);
     EXPECT_FLOAT_EQ(intensity(), 0.5f);
