@@ -33,6 +33,12 @@ namespace {
 
 constexpr int kW = 160, kH = 120;
 
+void writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly)) << path.toStdString();
+    ASSERT_EQ(f.write(bytes), bytes.size());
+}
+
 class LoadTest : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -92,11 +98,7 @@ TEST_F(LoadTest, ARealDicomFolderShowsTheChest) {
 TEST_F(LoadTest, ABadFileShowsWhyAndLeavesTheSceneUntouched) {
     const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-bad-file"));
     const QString bad = QDir(dir).filePath(QStringLiteral("broken.nrrd"));
-    {
-        QFile f(bad);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write("NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64\nencoding: raw\n\n");
-    }
+    writeFile(bad, "NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64\nencoding: raw\n\n");
     SceneDocument* doc = window_->document();
     const auto volumeBefore = doc->scene().volume;
     const quint64 serialBefore = doc->volumeSerial();
@@ -153,20 +155,11 @@ TEST_F(LoadTest, ErrorDialogsNameTheFileAndTheCause) {
         slice.fill(QColor(180, 90, 60));
         ASSERT_TRUE(slice.save(QDir(stack).filePath(QStringLiteral("s%1.png").arg(k))));
     }
-    {
-        QFile spacing(QDir(stack).filePath(QStringLiteral("spacing.txt")));
-        ASSERT_TRUE(spacing.open(QIODevice::WriteOnly));
-        spacing.write("1 1 1\n");
-    }
+    writeFile(QDir(stack).filePath(QStringLiteral("spacing.txt")), "1 1 1\n");
     const QString nrrd = QDir(dir).filePath(QStringLiteral("short.nrrd"));
-    {
-        QFile f(nrrd);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(
-            "NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 64\nencoding: raw\n"
-            "endian: little\n\n");
-        f.write(QByteArray(64 * 64 * 2 * 10, '\0'));  // 10 of 64 slices
-    }
+    writeFile(nrrd, QByteArray("NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 64\n"
+                               "encoding: raw\nendian: little\n\n") +
+                        QByteArray(64 * 64 * 2 * 10, '\0'));  // 10 of 64 slices
     OpenController* opener = window_->opener();
     QSignalSpy failed(opener, &OpenController::failed);
     const auto dialogFor = [&](const QString& path, io::VolumeFormat format, const char* shot) {
@@ -306,16 +299,11 @@ TEST_F(LoadTest, UnevenSpacingOpensWithANoteOrAsksToResample) {
 TEST_F(LoadTest, AVolumeWithoutOrientationSaysSoInTheDataPanel) {
     const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-orientation"));
     const QString nrrd = QDir(dir).filePath(QStringLiteral("head.nrrd"));
-    {
-        QFile f(nrrd);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(
-            "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\nspacings: 1 1 2\n"
-            "encoding: raw\n\n");
-        QByteArray voxels(512, '\0');
-        for (int i = 0; i < 512; ++i) voxels[i] = char((i * 7) % 200);
-        f.write(voxels);
-    }
+    QByteArray voxels(512, '\0');
+    for (int i = 0; i < 512; ++i) voxels[i] = char((i * 7) % 200);
+    writeFile(nrrd, QByteArray("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\n"
+                               "spacings: 1 1 2\nencoding: raw\n\n") +
+                        voxels);
     OpenController* opener = window_->opener();
     QSignalSpy loaded(opener, &OpenController::loaded);
     opener->openPath(nrrd);

@@ -30,11 +30,18 @@
 namespace diaphane::ui {
 namespace {
 
-TEST(Screenshots, DemoEditDicomAndError) {
-    if (qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
-        GTEST_SKIP() << "set DIAPHANE_SCREENSHOT_DIR to take screenshots";
+// Only with DIAPHANE_SCREENSHOT_DIR set and a display.
+class Screenshots : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
+            GTEST_SKIP() << "set DIAPHANE_SCREENSHOT_DIR to take screenshots";
+        }
+        if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
     }
-    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+};
+
+TEST_F(Screenshots, DemoEditDicomAndError) {
     QSettings().clear();
     MainWindow::Options options;
     options.restoreLayout = false;
@@ -87,11 +94,7 @@ TEST(Screenshots, DemoEditDicomAndError) {
 // docks and status bar, the scattering dock, the clipping plane while edited, and a volume
 // without orientation (Stanford CThead, NRRD without space directions) before and after
 // Flip S-I.
-TEST(Screenshots, LayoutClippingPlaneAndAxisControls) {
-    if (qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
-        GTEST_SKIP() << "set DIAPHANE_SCREENSHOT_DIR to take screenshots";
-    }
-    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+TEST_F(Screenshots, LayoutClippingPlaneAndAxisControls) {
     const auto window = test::showMainWindow(128);
     ASSERT_TRUE(window);
     window->move(0, 0);
@@ -132,11 +135,7 @@ TEST(Screenshots, LayoutClippingPlaneAndAxisControls) {
 // Issue 17's look at real data as a user meets it (run with -screen 0 1280x800x24): the demo
 // window with every CPU ray-casting method, then every real volume in ../shared/data at
 // default settings (the preset, method and light the scene builder picks).
-TEST(Screenshots, TheDemoWithEveryMethodAndEveryRealVolume) {
-    if (qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
-        GTEST_SKIP() << "set DIAPHANE_SCREENSHOT_DIR to take screenshots";
-    }
-    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+TEST_F(Screenshots, TheDemoWithEveryMethodAndEveryRealVolume) {
     QSettings().clear();
     MainWindow::Options options;
     options.restoreLayout = false;
