@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The file readers under libFuzzer (clang, AddressSanitizer + UBSan): DICOM, NRRD and slice
-# stacks, from a generated seed corpus (plus Debian's pydicom files for DICOM). A crash, leak,
+# The file readers under libFuzzer (clang, AddressSanitizer + UBSan): DICOM, NRRD, slice
+# stacks and the other headers (NIfTI, MetaImage, MGH), from a generated seed corpus (plus Debian's pydicom files for DICOM). A crash, leak,
 # sanitizer report or non-diaphane::Error exception fails the run and leaves the input in
 # build-fuzz/artifacts/.
 #
@@ -28,7 +28,7 @@ fuzz_flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=un
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIAPHANE_FUZZ=ON \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_C_FLAGS="$fuzz_flags" -DCMAKE_CXX_FLAGS="$fuzz_flags"
-cmake --build build-fuzz -j"$jobs" --target fuzz_dicom fuzz_nrrd fuzz_slices diaphane_fuzz_seeds
+cmake --build build-fuzz -j"$jobs" --target fuzz_dicom fuzz_nrrd fuzz_slices fuzz_headers diaphane_fuzz_seeds
 rm -rf build-fuzz/seeds
 build-fuzz/tests/fuzz/diaphane_fuzz_seeds build-fuzz/seeds
 mkdir -p build-fuzz/artifacts
@@ -36,8 +36,8 @@ pydicom=/usr/lib/python3/dist-packages/pydicom/data/test_files
 
 # Inputs per target in the fixed run: dicom and nrrd about 45 s each, slices about 10 s on a
 # 2-core machine (slices slows sharply past 30000: 100000 took 4 min).
-declare -A runs=([dicom]=12000 [nrrd]=250000 [slices]=30000)
-for target in dicom nrrd slices; do
+declare -A runs=([dicom]=12000 [nrrd]=250000 [slices]=30000 [headers]=40000)
+for target in dicom nrrd slices headers; do
     inputs=()
     if [ "$mode" = explore ]; then
         mkdir -p "build-fuzz/corpus/$target"

@@ -1,4 +1,5 @@
-# libFuzzer targets for the DICOM, NRRD and slice-stack entry points, and the seed corpus
+# libFuzzer targets for the DICOM, NRRD, slice-stack and other header (NIfTI, MetaImage, MGH)
+# entry points, and the seed corpus
 # generator. Configure a separate build with clang and coverage instrumentation, e.g.
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
 #         -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIAPHANE_FUZZ=ON \
@@ -15,11 +16,13 @@ find_package(TIFF REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(ZLIB REQUIRED)
 
-foreach(target dicom nrrd slices)
+foreach(target dicom nrrd slices headers)
     if(target STREQUAL "dicom")
         set(source FuzzDicom.cpp)
     elseif(target STREQUAL "nrrd")
         set(source FuzzNrrd.cpp)
+    elseif(target STREQUAL "headers")
+        set(source FuzzHeaders.cpp)
     else()
         set(source FuzzSliceStack.cpp)
     endif()

@@ -1,6 +1,6 @@
 // Writes the fuzzers' seed corpora: small valid files of every kind each target reads, so that
 // fuzzing starts from inputs that reach deep into the readers. Usage: diaphane_fuzz_seeds DIR
-// (creates DIR/dicom, DIR/nrrd, DIR/slices).
+// (creates DIR/dicom, DIR/nrrd, DIR/slices, DIR/headers).
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -408,6 +408,66 @@ void sliceSeeds(const std::string& dir) {
     fs::remove(tmp);
 }
 
+// ---- NIfTI, MetaImage, MGH ------------------------------------------------------------------
+
+void put(std::vector<std::uint8_t>& b, std::size_t at, const void* v, std::size_t n, bool big) {
+    const auto* p = static_cast<const std::uint8_t*>(v);
+    for (std::size_t i = 0; i < n; ++i) b[at + i] = big ? p[n - 1 - i] : p[i];
+}
+
+void headerSeeds(const std::string& dir) {
+    // NIfTI-1, int16 4x3x2 with an sform, single file (vox_offset 352), and gzip'd.
+    std::vector<std::uint8_t> nii(352, 0);
+    const std::int32_t sizeofHdr = 348;
+    put(nii, 0, &sizeofHdr, 4, false);
+    const std::int16_t dim[8] = {3, 4, 3, 2, 1, 1, 1, 1};
+    for (int i = 0; i < 8; ++i) put(nii, 40 + 2 * std::size_t(i), &dim[i], 2, false);
+    const std::int16_t datatype = 4, bitpix = 16, sform = 1;
+    put(nii, 70, &datatype, 2, false);
+    put(nii, 72, &bitpix, 2, false);
+    const float pixdim[4] = {1, 0.5f, 0.5f, 2};
+    for (int i = 0; i < 4; ++i) put(nii, 76 + 4 * std::size_t(i), &pixdim[i], 4, false);
+    const float offset = 352, slope = 1;
+    put(nii, 108, &offset, 4, false);
+    put(nii, 112, &slope, 4, false);
+    put(nii, 254, &sform, 2, false);
+    const float srow[12] = {-0.5f, 0, 0, 10, 0, -0.5f, 0, 20, 0, 0, 2, -30};
+    for (int i = 0; i < 12; ++i) put(nii, 280 + 4 * std::size_t(i), &srow[i], 4, false);
+    std::memcpy(nii.data() + 344, "n+1\0", 4);
+    for (int i = 0; i < 24; ++i) nii.insert(nii.end(), {std::uint8_t(i * 9), 0});
+    writeFile(dir + "/int16.nii", nii.data(), nii.size());
+    const auto niiGz = gzip(nii);
+    writeFile(dir + "/int16.nii.gz", niiGz.data(), niiGz.size());
+
+    // MetaImage with the data after the header, and one naming data.raw.
+    std::string mha =
+        "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementSpacing = 0.5 0.5 2\n"
+        "Offset = 1 2 3\nTransformMatrix = 1 0 0 0 1 0 0 0 1\nElementType = MET_USHORT\n"
+        "ElementByteOrderMSB = False\nElementDataFile = LOCAL\n";
+    for (int i = 0; i < 24; ++i) mha += std::string{char(i * 7), 1};
+    writeFile(dir + "/local.mha", mha);
+    writeFile(dir + "/detached.mha",
+              "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"
+              "CompressedData = False\nElementDataFile = data.raw\n");
+
+    // MGH: float 3x2x2, with RAS, two frames; and the same gzip'd as .mgz would be.
+    std::vector<std::uint8_t> mgh(284, 0);
+    const std::int32_t ints[6] = {1, 3, 2, 2, 2, 3};
+    for (int i = 0; i < 6; ++i) put(mgh, 4 * std::size_t(i), &ints[i], 4, true);
+    const std::int16_t goodRas = 1;
+    put(mgh, 28, &goodRas, 2, true);
+    const float ras[15] = {1, 1, 2, -1, 0, 0, 0, 0, -1, 0, 1, 0, 5, -6, 7};
+    for (int i = 0; i < 15; ++i) put(mgh, 30 + 4 * std::size_t(i), &ras[i], 4, true);
+    for (int i = 0; i < 24; ++i) {
+        const float v = float(i) * 1.5f;
+        mgh.resize(mgh.size() + 4);
+        put(mgh, mgh.size() - 4, &v, 4, true);
+    }
+    writeFile(dir + "/float.mgh", mgh.data(), mgh.size());
+    const auto mgz = gzip(mgh);
+    writeFile(dir + "/float.mgz", mgz.data(), mgz.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -416,10 +476,12 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string root = argv[1];
-    for (const char* sub : {"dicom", "nrrd", "slices"}) fs::create_directories(root + "/" + sub);
+    for (const char* sub : {"dicom", "nrrd", "slices", "headers"})
+        fs::create_directories(root + "/" + sub);
     dicomSeeds(root + "/dicom");
     nrrdSeeds(root + "/nrrd");
     sliceSeeds(root + "/slices");
+    headerSeeds(root + "/headers");
     std::size_t n = 0;
     for (const auto& e : fs::recursive_directory_iterator(root)) n += e.is_regular_file();
     std::printf("wrote %zu seed files to %s\n", n, root.c_str());
