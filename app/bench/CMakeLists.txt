@@ -3,6 +3,7 @@
 # FreeType text renderer labels the plot. Without VTK the peer rows are skipped with the reason.
 add_library(diaphane_bench STATIC
     src/BenchContext.cpp
+    src/BenchOptions.cpp
     src/Benchmark.cpp
     src/BenchPlan.cpp
     src/BenchScenes.cpp

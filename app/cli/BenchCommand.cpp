@@ -1,7 +1,6 @@
 // diaphane-cli bench: speed against error for every method, with GPU and VTK rows, written to
 // results.csv, results.md, pareto.png and per-scene PNGs (app/bench, docs/BENCHMARKS.md).
 
-#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -39,14 +38,7 @@ int runBench(const ArgList& argv) {
     options.referenceMaxSpp = args.getInt("max-spp", 0, 2, 1 << 20);
     options.frames = args.getInt("frames", 0, 5, 1000);
     options.scaling = !args.flag("no-scaling");
-    if (const auto list = args.get("scenes")) {
-        std::size_t pos = 0;
-        while (pos <= list->size()) {
-            const std::size_t comma = std::min(list->find(',', pos), list->size());
-            if (comma > pos) options.scenes.push_back(list->substr(pos, comma - pos));
-            pos = comma + 1;
-        }
-    }
+    if (const auto list = args.get("scenes")) options.scenes = bench::splitCommaList(*list);
     options.commandLine = "diaphane-cli bench";
     for (const std::string& a : argv) options.commandLine += " " + a;
 

@@ -26,7 +26,8 @@ using namespace diaphane::bench;
 int main(int argc, char** argv) {
     int size = 512, frames = 9, threads = 2, resample = 0;
     bool vtk = true;
-    std::string only, outDir;
+    std::vector<std::string> only;
+    std::string outDir;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
         else if (a == "--threads")
             threads = std::atoi(next().c_str());
         else if (a == "--scenes")
-            only = next();
+            only = splitCommaList(next());
         else if (a == "--no-vtk")
             vtk = false;
         else if (a == "--resample")

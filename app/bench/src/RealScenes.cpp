@@ -23,14 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 bool wanted(const RealSceneOptions& o, const std::string& id) {
-    if (o.only.empty()) return true;
-    std::size_t pos = 0;
-    while (pos <= o.only.size()) {
-        const std::size_t comma = std::min(o.only.find(',', pos), o.only.size());
-        if (o.only.substr(pos, comma - pos) == id) return true;
-        pos = comma + 1;
-    }
-    return false;
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), id) != o.only.end();
 }
 
 double bytesOf(const std::vector<std::string>& files) {

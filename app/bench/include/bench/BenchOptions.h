@@ -32,4 +32,7 @@ struct BenchOptions {
     bool scaling = true;              ///< the scaling rows
 };
 
+/// "a,b,,c" -> {"a", "b", "c"}: the comma lists of the command line (--scenes, --methods, ...).
+std::vector<std::string> splitCommaList(const std::string& list);
+
 }  // namespace diaphane::bench

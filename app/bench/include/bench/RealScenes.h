@@ -25,8 +25,8 @@ struct RealSceneOptions {
     std::string dataRoot;  ///< ../shared/data
     /// Where the assembled colour stack is written (PNG slices), once.
     std::string workDir;
-    /// Comma-separated scene ids to make (empty: all).
-    std::string only;
+    /// Scene ids to make (empty: all).
+    std::vector<std::string> only;
     int threads = 0;  ///< loader threads
 };
 
