@@ -324,4 +324,32 @@ std::size_t PreparedScene::lightVolumeBytes() const {
     return fine_.volume ? fine_.volume->bytes() : 0;
 }
 
+DerivedBytes PreparedScene::derivedBytes() const {
+    DerivedBytes b;
+    b.sampler = sampler_.bytes();
+    b.blocks = std::size_t(blocks_.blockCount()) * sizeof(glm::vec2) + blockVisible_.size();
+    if (const auto set = templates_.current()) {
+        for (const auto& m : set->perMaterial) {
+            if (m) b.templates += m->floatBytes() + m->packedBytes();
+        }
+    }
+    if (majorants_) {
+        const glm::ivec3 d = majorants_->cellDims();
+        b.majorants = std::size_t(d.x) * d.y * d.z * sizeof(float);
+    }
+    for (const LightLevel* level : {&fine_, &coarse_}) {
+        if (level->volume) b.lightVolume += level->volume->bytes();
+    }
+    for (const FluenceLevel* level : {&fineFluence_, &coarseFluence_}) {
+        if (!level->solver || !level->solver->valid()) continue;
+        b.fluence += level->solver->collided().bytes();
+        for (int l = 0; l < level->solver->lightCount(); ++l) {
+            if (const TransmittanceGrid* t = level->solver->transmittance(l)) {
+                b.fluence += t->values().size() * sizeof(float);
+            }
+        }
+    }
+    return b;
+}
+
 }  // namespace diaphane

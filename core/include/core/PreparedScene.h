@@ -70,6 +70,20 @@ struct PrepareResult {
     bool cancelled = false;
 };
 
+/// Memory of what a PreparedScene derived from its scene, bytes by kind (the benchmark reports
+/// what each method adds).
+struct DerivedBytes {
+    std::size_t sampler = 0;      ///< float scalars (and linear colours) of the volume
+    std::size_t blocks = 0;       ///< block ranges and visibility
+    std::size_t templates = 0;    ///< scatterer templates, float and packed
+    std::size_t majorants = 0;    ///< the path tracer's majorant grid
+    std::size_t lightVolume = 0;  ///< light volumes, fine and coarse
+    std::size_t fluence = 0;      ///< solved fluence (S_c and swept transmittance), both levels
+    std::size_t total() const {
+        return sampler + blocks + templates + majorants + lightVolume + fluence;
+    }
+};
+
 class PreparedScene {
 public:
     /// Counters of what changed: a renderer that keeps a copy (the GPU's textures) compares them
@@ -138,6 +152,8 @@ public:
     std::uint64_t lightVolumeEvaluations() const { return lightEvaluations_; }
     /// Memory of the fine light volume, bytes (0 when none).
     std::size_t lightVolumeBytes() const;
+    /// Memory of every buffer derived from the scene, by kind.
+    DerivedBytes derivedBytes() const;
 
 private:
     struct LightLevel {

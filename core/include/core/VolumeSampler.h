@@ -18,6 +18,10 @@ public:
     glm::ivec3 dims() const { return dims_; }
     bool hasColor() const { return !color_.empty(); }
     glm::dvec3 spacing() const { return spacing_; }
+    /// Memory of the float scalars and the linear colours, bytes.
+    std::size_t bytes() const {
+        return scalars_.size() * sizeof(float) + color_.size() * sizeof(glm::vec3);
+    }
 
     float scalar(glm::vec3 v) const {
         Weights w = weights(v);
