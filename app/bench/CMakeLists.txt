@@ -8,10 +8,15 @@ add_library(diaphane_bench STATIC
     src/BenchPlan.cpp
     src/BenchScenes.cpp
     src/Canvas.cpp
+    src/DcmtkDecode.cpp
     src/FrameTiming.cpp
     src/GpuBench.cpp
     src/MachineInfo.cpp
     src/ParetoPlot.cpp
+    src/ProcessMemory.cpp
+    src/RealPlots.cpp
+    src/RealReport.cpp
+    src/RealRun.cpp
     src/RealScenes.cpp
     src/ReferenceCache.cpp
     src/ReportWriter.cpp
@@ -29,6 +34,13 @@ target_compile_definitions(diaphane_bench PRIVATE
 if(TARGET diaphane_io)
     target_link_libraries(diaphane_bench PRIVATE diaphane_io)
     target_compile_definitions(diaphane_bench PRIVATE DIAPHANE_BENCH_HAVE_IO=1)
+endif()
+
+# DCMTK's own decode of the real DICOM series: the peer of our loader's time (--real).
+find_package(DCMTK QUIET CONFIG)
+if(TARGET DCMTK::dcmdata)
+    target_link_libraries(diaphane_bench PRIVATE DCMTK::dcmdata DCMTK::ofstd)
+    target_compile_definitions(diaphane_bench PRIVATE DIAPHANE_BENCH_HAVE_DCMTK=1)
 endif()
 
 find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2

@@ -54,10 +54,16 @@ constexpr Usage kUsage[] = {
      "  templates [--opacity A] [--albedo R] [--lights N] [--threshold T] [--seed S]\n"
      "          [--refractive-index N] [--merge-grid G] [--json]\n"},
     {"bench",
-     "  bench   [--quick|--full] --out DIR [--cache DIR] [--threads N] [--data DIR]\n"
+     "  bench   [--quick|--full|--real] --out DIR [--cache DIR] [--threads N] [--data DIR]\n"
      "          [--no-vtk] [--no-gpu] [--no-data]  (VTK rows need X: xvfb-run -a)\n"
      "          [--scenes head,head-colour,hand-colour,lidc-ct] [--no-scaling]\n"
-     "          [--size N] [--resolution N] [--max-spp N] [--frames N]\n"},
+     "          [--size N] [--resolution N] [--max-spp N] [--frames N]\n"
+     "          --real: the real-size scenes (../shared/data), every cost a user feels:\n"
+     "          load (and DCMTK's decode), first frame, camera move, light change and\n"
+     "          material edit to full quality, peak RSS, derived bytes; VTK's mappers\n"
+     "          [--scenes lidc-chest,totalseg-ct,cthead,vh-colour (and ID@512 resampled)]\n"
+     "          [--sizes 512,1024] [--methods unlit,phong,...] [--resample N (0: none)]\n"
+     "          [--reference-size N]  the path-traced reference's size (default 128)\n"},
     {"pacs",
      "  pacs    echo --server AET@HOST:PORT [--aet OURS] [--timeout S]\n"
      "  pacs    find --server AET@HOST:PORT --level patient|study|series|image [--json]\n"

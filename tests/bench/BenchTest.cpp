@@ -182,6 +182,177 @@ TEST(BenchRun, TinyRunWritesEveryFileWithThePromisedColumnsAndAReport) {
     }
 }
 
+// The real plan on the LIDC chest as loaded and resampled down to 32^3, two methods at 64x64:
+// every column, sane values, ratio columns that follow from the times, the report and plots.
+class RealPlanRun {
+public:
+    explicit RealPlanRun(const std::string& data) : dir_(test::makeTempDir("diaphane-bench-real")) {
+        result_ = run("bench --real --data " + data +
+                      " --scenes lidc-chest,lidc-chest@32 --resample 32 --sizes 64 "
+                      "--methods unlit,phong --reference-size 32 --max-spp 16 --frames 5 "
+                      "--threads 2 --out " +
+                      dir_);
+    }
+    ~RealPlanRun() {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    const std::string& dir() const { return dir_; }
+    const Result& result() const { return result_; }
+
+private:
+    std::string dir_;
+    Result result_;
+};
+
+using CsvRow = std::map<std::string, std::string>;
+
+std::vector<CsvRow> readCsv(const fs::path& path, std::vector<std::string>& header) {
+    std::ifstream in(path);
+    std::string line;
+    std::vector<CsvRow> rows;
+    if (!std::getline(in, line)) return rows;
+    header = csvFields(line);
+    while (std::getline(in, line)) {
+        const std::vector<std::string> f = csvFields(line);
+        EXPECT_EQ(f.size(), header.size()) << line;
+        CsvRow row;
+        for (std::size_t i = 0; i < header.size() && i < f.size(); ++i) row[header[i]] = f[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+double number(const CsvRow& row, const std::string& column) {
+    const auto it = row.find(column);
+    return it == row.end() || it->second.empty() ? std::nan("") : std::stod(it->second);
+}
+
+TEST(BenchReal, RealPlanWritesEveryCostWithConsistentRatios) {
+    const auto data = test::testDataRoot();
+    if (!data || !fs::exists(fs::path(*data) / "lidc_idri_0314_ct_subset")) {
+        GTEST_SKIP() << "no LIDC series under " << (data ? *data : "../shared/data");
+    }
+    const RealPlanRun t(*data);
+    ASSERT_EQ(t.result().exitCode, 0) << t.result().output;
+    std::vector<std::string> header;
+    const std::vector<CsvRow> rows = readCsv(fs::path(t.dir()) / "results.csv", header);
+    for (const char* c : {"scene",
+                          "group",
+                          "method",
+                          "width",
+                          "height",
+                          "volume",
+                          "voxels",
+                          "reference_size",
+                          "ms_load",
+                          "ms_dcmtk_decode",
+                          "ms_first_frame",
+                          "ms_build",
+                          "ms_median",
+                          "ms_min",
+                          "ms_max",
+                          "ms_light_frame",
+                          "ms_edit_frame",
+                          "peak_rss_bytes",
+                          "rss_delta_bytes",
+                          "derived_bytes",
+                          "lighting_bytes",
+                          "rmse",
+                          "ssim",
+                          "ratio_to_unlit",
+                          "unlit_ms_median",
+                          "unlit_ms_min",
+                          "unlit_ms_max",
+                          "ratio_to_vtk_cpu",
+                          "ratio_to_vtk_cpu_shaded",
+                          "ratio_to_vtk_gpu",
+                          "ratio_to_vtk_gpu_shaded"}) {
+        EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << "missing " << c;
+    }
+    std::set<std::string> seen;
+    std::map<std::string, double> peerRatio;  // "scene/method" -> ratio_to_unlit
+    for (const CsvRow& r : rows) {
+        const std::string scene = r.at("scene"), method = r.at("method");
+        SCOPED_TRACE(scene + " " + method);
+        seen.insert(scene + "/" + method);
+        EXPECT_EQ(r.at("width"), "64");
+        EXPECT_EQ(r.at("reference_size"), "32");
+        EXPECT_EQ(number(r, "voxels"), scene == "lidc-chest" ? 512.0 * 512 * 48 : 32.0 * 32 * 32);
+        for (const char* c : {"ms_first_frame", "ms_median", "ms_min", "ms_max", "ms_light_frame",
+                              "ms_edit_frame", "peak_rss_bytes", "derived_bytes", "unlit_ms_median",
+                              "unlit_ms_min", "unlit_ms_max"}) {
+            const double v = number(r, c);
+            EXPECT_TRUE(std::isfinite(v) && v > 0.0) << c << " = " << v;
+        }
+        EXPECT_GE(number(r, "rss_delta_bytes"), 0.0);
+        EXPECT_LE(number(r, "ms_min"), number(r, "ms_median"));
+        EXPECT_LE(number(r, "ms_median"), number(r, "ms_max"));
+        const double rmse = number(r, "rmse"), ssim = number(r, "ssim");
+        EXPECT_TRUE(std::isfinite(rmse) && rmse >= 0.0) << rmse;
+        EXPECT_TRUE(ssim >= -1.0 && ssim <= 1.0) << ssim;
+        // The median of per-frame ratios lies between the extreme pairs.
+        const double ratio = number(r, "ratio_to_unlit");
+        const double lo = number(r, "ms_min") / number(r, "unlit_ms_max");
+        const double hi = number(r, "ms_max") / number(r, "unlit_ms_min");
+        EXPECT_GE(ratio, lo * 0.999);
+        EXPECT_LE(ratio, hi * 1.001);
+        if (r.at("group") == "real") {
+            EXPECT_GT(number(r, "ms_build"), 0.0);
+            EXPECT_LE(number(r, "ms_build"), number(r, "ms_first_frame"));
+            if (method == "unlit") {
+                EXPECT_DOUBLE_EQ(ratio, 1.0);
+            }
+        } else {
+            EXPECT_EQ(r.at("group"), "peer");
+            peerRatio[scene + "/" + method] = ratio;
+        }
+        if (scene == "lidc-chest") {
+            EXPECT_GT(number(r, "ms_load"), 0.0);
+            EXPECT_GT(number(r, "ms_dcmtk_decode"), 0.0);  // the series is uncompressed DICOM
+        } else {
+            EXPECT_TRUE(std::isnan(number(r, "ms_load")));
+        }
+    }
+    for (const char* s : {"lidc-chest", "lidc-chest@32"}) {
+        for (const char* m : {"unlit", "phong"}) {
+            EXPECT_TRUE(seen.count(std::string(s) + "/" + m)) << s << " " << m;
+        }
+    }
+    // Ratios to VTK are ours/unlit over theirs/unlit, both from the same run.
+    for (const CsvRow& r : rows) {
+        for (const auto& [column, peer] :
+             {std::pair<std::string, std::string>{"ratio_to_vtk_cpu", "vtk-cpu"},
+              {"ratio_to_vtk_cpu_shaded", "vtk-cpu-shaded"}}) {
+            const auto it = peerRatio.find(r.at("scene") + "/" + peer);
+            if (it == peerRatio.end()) continue;
+            EXPECT_NEAR(number(r, column) * it->second, number(r, "ratio_to_unlit"),
+                        2e-3 * number(r, "ratio_to_unlit"))
+                << r.at("scene") << " " << r.at("method") << " " << column;
+        }
+    }
+    const std::string md = readFile(fs::path(t.dir()) / "results.md");
+    for (const char* section : {"## Load", "## How it was measured", "## Goals",
+                                "### lidc-chest at 64x64", "### lidc-chest@32 at 64x64"}) {
+        EXPECT_NE(md.find(section), std::string::npos) << section;
+    }
+    for (const char* png : {"growth-64.png", "error-vs-time-64.png"}) {
+        const Rgba8Image plot = readPng((fs::path(t.dir()) / png).string());
+        EXPECT_GT(plot.width, 100) << png;
+    }
+}
+
+TEST(BenchCli, HelpListsTheRealPlan) {
+    const Result r = run("bench --help");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    for (const char* option : {"--real", "--sizes", "--methods", "--reference-size", "--resample",
+                               "--quick", "--full"}) {
+        EXPECT_NE(r.output.find(option), std::string::npos) << option << " in " << r.output;
+    }
+    const Result wrong = run("bench --quick --sizes 64 --out x");
+    EXPECT_EQ(wrong.exitCode, 2) << wrong.output;
+}
+
 TEST(BenchCli, BadArgumentsGiveOneLineAndExitTwo) {
     for (const char* args : {"bench", "bench --quick --full --out x", "bench --out x --bogus"}) {
         const Result r = run(args);

@@ -33,6 +33,9 @@ void timeAgainstUnlit(ResultRow& r, int frames, bool isUnlit, const std::functio
         r.msMin = t.min();
         r.msMax = t.max();
         r.ratioToUnlit = 1.0;
+        r.unlitMsMedian = r.msMedian;
+        r.unlitMsMin = r.msMin;
+        r.unlitMsMax = r.msMax;
         return;
     }
     const PairedTiming p = timeInterleaved(frames, frame, unlitFrame);
@@ -40,6 +43,9 @@ void timeAgainstUnlit(ResultRow& r, int frames, bool isUnlit, const std::functio
     r.msMin = p.subject.min();
     r.msMax = p.subject.max();
     r.ratioToUnlit = p.ratio();
+    r.unlitMsMedian = p.baseline.median();
+    r.unlitMsMin = p.baseline.min();
+    r.unlitMsMax = p.baseline.max();
 }
 
 std::size_t floatBytesOf(const TemplateSet& set) {

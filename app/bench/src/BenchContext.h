@@ -22,6 +22,9 @@ namespace diaphane::bench {
 
 using BenchLog = std::function<void(const std::string&)>;
 
+/// The material edit every plan times: the edited material's opacity times this.
+inline constexpr float kEditOpacityFactor = 0.8f;
+
 struct BenchContext {
     BenchReport report;
     BenchPlan plan;

@@ -45,6 +45,21 @@ BenchPlan BenchPlan::forMode(BenchMode mode) {
             p.scalingImageSizes = {128, 256, 512};
             p.regenerationRuns = 101;
             break;
+        case BenchMode::Real:
+            // The real-size scenes at the window sizes users have. References are traced once at
+            // realReferenceSize and cached; the images are box-filtered to it for the errors.
+            p.modeName = "real";
+            p.frames = 9;
+            p.referencePassSpp = 32;
+            p.referenceMaxSpp = 512;
+            p.referenceTargetNoise = 0.004;
+            p.realImageSizes = {512, 1024};
+            p.realReferenceSize = 128;
+            p.realResample = 512;
+            p.realMethods = {"unlit",   "phong",     "shadow",
+                             "fluence", "templates", "templates-cached"};
+            p.regenerationRuns = 0;
+            break;
     }
     return p;
 }
@@ -55,7 +70,11 @@ BenchPlan BenchPlan::forOptions(const BenchOptions& o) {
     if (o.phantomSize > 0) p.phantomSize = o.phantomSize;
     if (o.referenceMaxSpp > 0) p.referenceMaxSpp = o.referenceMaxSpp;
     if (o.frames > 0) p.frames = o.frames;
-    if (!o.scaling) {
+    if (!o.sizes.empty()) p.realImageSizes = o.sizes;
+    if (!o.methods.empty()) p.realMethods = o.methods;
+    if (o.referenceSize > 0) p.realReferenceSize = o.referenceSize;
+    if (o.resample >= 0) p.realResample = o.resample;
+    if (!o.scaling || o.mode == BenchMode::Real) {
         p.scalingVolumeSizes.clear();
         p.scalingImageSizes.clear();
     }

@@ -9,12 +9,18 @@
 #include <memory>
 
 #include "BenchContext.h"
+#include "RealRun.h"
 #include "SceneRun.h"
 #include "bench/BenchPlan.h"
+#include "bench/DcmtkDecode.h"
 #include "bench/FrameTiming.h"
 #include "bench/GpuBench.h"
 #include "bench/MachineInfo.h"
 #include "bench/ParetoPlot.h"
+#include "bench/ProcessMemory.h"
+#include "bench/RealPlots.h"
+#include "bench/RealReport.h"
+#include "bench/RealScenes.h"
 #include "bench/ReferenceCache.h"
 #include "bench/ReportWriter.h"
 #include "bench/VtkPeer.h"
@@ -81,9 +87,11 @@ BenchReport Benchmark::run() {
         std::to_string(r.machine.cores) + " cores, load " + formatNumber(r.loadBefore, 3) +
         ", output " + c.out.string());
 
-    c.gpu = std::make_unique<GpuBench>(options_.gpu);
+    const bool real = options_.mode == BenchMode::Real;
+    c.gpu = std::make_unique<GpuBench>(options_.gpu && !real);
     r.gpuDescription = c.gpu->description();
-    r.gpuReason = c.gpu->reason();
+    r.gpuReason =
+        real ? "not part of --real (our GPU renderer is timed by gpubench)" : c.gpu->reason();
     if (!c.gpu->available()) log("GPU rows skipped: " + r.gpuReason);
     std::string why;
     if (!options_.vtk) {
@@ -94,49 +102,150 @@ BenchReport Benchmark::run() {
     c.vtk = r.vtkReason.empty();
     if (!c.vtk) log("VTK rows skipped: " + r.vtkReason);
 
-    std::vector<BenchScene> scenes = makeBenchScenes(c.plan, options_, r.notes);
-    if (!options_.scenes.empty()) {
-        std::erase_if(scenes, [&](const BenchScene& s) {
-            return std::find(options_.scenes.begin(), options_.scenes.end(), s.id) ==
-                   options_.scenes.end();
-        });
-        r.notes.push_back("Scenes limited by --scenes; the regeneration rows use the first.");
-    }
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (options_.mode == BenchMode::Real) {
+        runReal(c);
+    } else {
+        std::vector<BenchScene> scenes = makeBenchScenes(c.plan, options_, r.notes);
+        if (!options_.scenes.empty()) {
+            std::erase_if(scenes, [&](const BenchScene& s) {
+                return std::find(options_.scenes.begin(), options_.scenes.end(), s.id) ==
+                       options_.scenes.end();
+            });
+            r.notes.push_back("Scenes limited by --scenes; the regeneration rows use the first.");
+        }
+        for (std::size_t i = 0; i < scenes.size(); ++i) {
+            r.loadMax = std::max(r.loadMax, loadAverage1());
+            SceneRun(c, scenes[i], i == 0, log_).run();
+        }
         r.loadMax = std::max(r.loadMax, loadAverage1());
-        SceneRun(c, scenes[i], i == 0, log_).run();
+        if (!scenes.empty()) runRegeneration(c, scenes.front());
+        r.loadMax = std::max(r.loadMax, loadAverage1());
+        runScaling(c);
     }
-    r.loadMax = std::max(r.loadMax, loadAverage1());
-    if (!scenes.empty()) runRegeneration(c, scenes.front());
-    r.loadMax = std::max(r.loadMax, loadAverage1());
-    runScaling(c);
-
     r.loadAfter = loadAverage1();
     r.loadMax = std::max(r.loadMax, r.loadAfter);
     r.wallSeconds = msSince(start) / 1000.0;
     r.table.writeCsv((c.out / "results.csv").string());
 
+    if (options_.mode == BenchMode::Real) {
+        const std::vector<std::string> plots = RealPlots::write(c.out, r);
+        RealReport::write((c.out / "results.md").string(), r, plots);
+    } else {
+        writePareto(c);
+        ReportWriter::write((c.out / "results.md").string(), r);
+    }
+    log("wrote " + (c.out / "results.md").string() + " in " + formatNumber(r.wallSeconds, 4) +
+        " s");
+    return r;
+}
+
+void Benchmark::writePareto(BenchContext& c) const {
     ParetoPlot plot("ms per frame (median, log)", "RMSE vs reference (linear RGB, log)");
-    for (const SceneSummary& s : r.scenes) {
+    for (const SceneSummary& s : c.report.scenes) {
         PlotPanel panel;
         panel.title = s.id + " (" + std::to_string(c.plan.imageSize) + "x" +
                       std::to_string(c.plan.imageSize) + ", reference noise " +
                       formatNumber(s.referenceRmsNoise, 2) + ")";
-        for (const ResultRow& row : r.table.rows()) {
+        for (const ResultRow& row : c.report.table.rows()) {
             if (row.scene != s.id || std::isnan(row.rmse) || std::isnan(row.msMedian)) continue;
             panel.points.push_back({row.msMedian, row.rmse, plotLabel(row), plotFamily(row)});
         }
         plot.add(std::move(panel));
     }
-    plot.write((c.out / "pareto.png").string(),
-               "diaphane-cli bench --" + c.plan.modeName + ", " + r.startedUtc + ", " +
-                   r.machine.cpuModel + " (" + std::to_string(r.machine.cores) + " cores, " +
-                   std::to_string(c.threads) + " threads); GPU and VTK-GPU rows on " +
-                   (r.gpuDescription.empty() ? std::string("(none)") : r.gpuDescription));
-    ReportWriter::write((c.out / "results.md").string(), r);
-    log("wrote " + (c.out / "results.md").string() + " in " + formatNumber(r.wallSeconds, 4) +
-        " s");
-    return r;
+    plot.write(
+        (c.out / "pareto.png").string(),
+        "diaphane-cli bench --" + c.plan.modeName + ", " + c.report.startedUtc + ", " +
+            c.report.machine.cpuModel + " (" + std::to_string(c.report.machine.cores) + " cores, " +
+            std::to_string(c.threads) + " threads); GPU and VTK-GPU rows on " +
+            (c.report.gpuDescription.empty() ? std::string("(none)") : c.report.gpuDescription));
+}
+
+void Benchmark::runReal(BenchContext& c) {
+    BenchReport& r = c.report;
+    const BenchPlan& plan = c.plan;
+    r.peakResetWorks = ProcessMemory::resetPeak();
+    // --scenes names ids: "lidc-chest" the scene as loaded, "lidc-chest@512" its resampled one.
+    const std::string suffix = "@" + std::to_string(plan.realResample);
+    auto wanted = [&](const std::string& id) {
+        return options_.scenes.empty() || std::find(options_.scenes.begin(), options_.scenes.end(),
+                                                    id) != options_.scenes.end();
+    };
+    RealSceneOptions ro;
+    ro.dataRoot = options_.dataRoot;
+    ro.workDir = c.cache->directory();
+    ro.threads = c.threads;
+    for (const std::string& id : options_.scenes) {
+        ro.only.push_back(id.substr(0, id.find('@')));
+    }
+    if (!options_.scenes.empty()) r.notes.push_back("Scenes limited by --scenes.");
+    log("loading the real scenes from " + (ro.dataRoot.empty() ? "(none)" : ro.dataRoot));
+    std::vector<RealScene> scenes = makeRealScenes(ro, r.notes);
+    if (scenes.empty()) r.notes.push_back("No real scene could be loaded: nothing was timed.");
+    for (RealScene& rs : scenes) {
+        const BenchScene& bs = rs.bench;
+        RealSceneSummary base;
+        base.id = bs.id;
+        base.description = bs.description;
+        base.format = rs.format;
+        base.source = rs.source;
+        const glm::ivec3 d = bs.scene.volume->dims();
+        base.volume = dimsText(d);
+        base.voxels = double(d.x) * d.y * d.z;
+        base.sourceBytes = rs.sourceBytes;
+        base.files = int(rs.dicomFiles.empty() ? 0 : rs.dicomFiles.size());
+        // Ours and DCMTK's decode alternated, after the first load (cold caches) in
+        // makeRealScenes.
+        Timing ours, dcmtk;
+        if (rs.dicomFiles.empty()) base.dcmtkNote = "not DICOM: no DCMTK decode to compare";
+        for (int run = 0; run < plan.loadRuns && rs.reload; ++run) {
+            auto decode = [&] {
+                if (rs.dicomFiles.empty()) return;
+                const DcmtkDecodeResult d = DcmtkDecode::run(rs.dicomFiles, c.threads);
+                if (d.ran) {
+                    dcmtk.ms.push_back(d.ms);
+                    base.dcmtkFiles = d.files;
+                } else {
+                    base.dcmtkNote = d.error;
+                }
+            };
+            if (run % 2) decode();
+            ours.ms.push_back(rs.reload());
+            if (run % 2 == 0) decode();
+        }
+        base.loadRuns = int(ours.ms.size());
+        base.loadMs = ours.ms.empty() ? rs.loadMs : ours.median();
+        base.loadMsMin = ours.ms.empty() ? rs.loadMs : ours.min();
+        base.dcmtkRan = !dcmtk.ms.empty();
+        if (base.dcmtkRan) {
+            base.dcmtkMs = dcmtk.median();
+            base.dcmtkNote = rs.dicomNote;
+        }
+        if (base.files == 0) base.files = base.dcmtkFiles;
+        log("  " + bs.id + ": load " + formatNumber(base.loadMs, 4) + " ms" +
+            (base.dcmtkRan ? ", DCMTK decode " + formatNumber(base.dcmtkMs, 4) + " ms"
+                           : " (" + base.dcmtkNote + ")"));
+        if (wanted(bs.id)) {
+            RealRun(c, bs, base, log_).run();
+        } else {
+            r.real.push_back(base);  // its load is measured; only its resampled one renders
+        }
+        if (plan.realResample > 0 && wanted(bs.id + suffix)) {
+            const auto start = std::chrono::steady_clock::now();
+            const BenchScene big = resampledTo(bs, plan.realResample);
+            RealSceneSummary resampled;
+            resampled.id = big.id;
+            resampled.description = big.description;
+            resampled.format = rs.format + ", resampled";
+            resampled.source = rs.source;
+            resampled.resampleMs = msSince(start);
+            const glm::ivec3 n = big.scene.volume->dims();
+            resampled.volume = dimsText(n);
+            resampled.voxels = double(n.x) * n.y * n.z;
+            resampled.dcmtkNote = "resampled: not loaded from files";
+            RealRun(c, big, resampled, log_).run();
+        }
+        r.loadMax = std::max(r.loadMax, loadAverage1());
+    }
 }
 
 void Benchmark::runRegeneration(BenchContext& c, const BenchScene& bs) {

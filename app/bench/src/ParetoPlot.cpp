@@ -119,12 +119,38 @@ void drawPanel(Canvas& c, int ox, int oy, const PlotPanel& panel, const std::str
         }
     c.line({px0, py0}, {px0, py1}, black, 1.2);
     c.line({px0, py1}, {px1, py1}, black, 1.2);
-    c.text({(px0 + px1) / 2, py1 + 26}, xTitle, 13, black, Canvas::Align::Centre);
-    c.text({ox + 6.0, (py0 + py1) / 2}, yTitle, 13, black, Canvas::Align::Start,
-           Canvas::Align::Centre, true);
+    c.text({(px0 + px1) / 2, py1 + 26}, panel.xTitle.empty() ? xTitle : panel.xTitle, 13, black,
+           Canvas::Align::Centre);
+    c.text({ox + 6.0, (py0 + py1) / 2}, panel.yTitle.empty() ? yTitle : panel.yTitle, 13, black,
+           Canvas::Align::Start, Canvas::Align::Centre, true);
 
+    if (panel.series) {
+        // Each label's points joined in x order, the label written once, at its last point.
+        std::map<std::string, std::vector<std::size_t>> byLabel;
+        for (std::size_t i = 0; i < pts.size(); ++i) byLabel[pts[i].label].push_back(i);
+        std::vector<PlotPoint> labelled;
+        for (auto& [label, idx] : byLabel) {
+            std::sort(idx.begin(), idx.end(),
+                      [&](std::size_t a, std::size_t b) { return pts[a].ms < pts[b].ms; });
+            for (std::size_t k = 1; k < idx.size(); ++k) {
+                const PlotPoint &a = pts[idx[k - 1]], &b = pts[idx[k]];
+                c.line({ax.at(a.ms, px0, px1), ay.at(a.error, py1, py0)},
+                       {ax.at(b.ms, px0, px1), ay.at(b.error, py1, py0)}, familyColor(a.family),
+                       1.5);
+            }
+            labelled.push_back(pts[idx.back()]);
+        }
+        for (PlotPoint& p : pts) {
+            if (std::none_of(labelled.begin(), labelled.end(), [&](const PlotPoint& l) {
+                    return l.label == p.label && l.ms == p.ms && l.error == p.error;
+                })) {
+                p.label.clear();
+            }
+        }
+    }
     // The Pareto front as a staircase: nothing below-left of it was measured.
-    const std::vector<std::size_t> fr = ParetoPlot::front(pts);
+    const std::vector<std::size_t> fr =
+        panel.front ? ParetoPlot::front(pts) : std::vector<std::size_t>{};
     for (std::size_t k = 1; k < fr.size(); ++k) {
         const PlotPoint &a = pts[fr[k - 1]], &b = pts[fr[k]];
         const glm::dvec2 pa(ax.at(a.ms, px0, px1), ay.at(a.error, py1, py0));
@@ -143,6 +169,7 @@ void drawPanel(Canvas& c, int ox, int oy, const PlotPanel& panel, const std::str
         c.disc(q, 4.0, familyColor(p.family));
     }
     for (const PlotPoint& p : pts) {
+        if (p.label.empty()) continue;
         const glm::dvec2 q(ax.at(p.ms, px0, px1), ay.at(p.error, py1, py0));
         const glm::ivec2 size = c.measure(p.label, 10);
         const glm::dvec2 offsets[] = {{7, -size.y / 2.0},           {-7 - size.x, -size.y / 2.0},
@@ -189,7 +216,7 @@ std::vector<std::size_t> ParetoPlot::front(const std::vector<PlotPoint>& points)
 }
 
 void ParetoPlot::write(const std::string& path, const std::string& caption) const {
-    const int cols = panels_.size() > 1 ? 2 : 1;
+    const int cols = std::max(1, std::min(columns_, int(panels_.size())));
     const int rows = int((panels_.size() + cols - 1) / cols);
     const int width = cols * kPanelW;
     // Legend entries and caption words wrap onto as many lines as the width needs.

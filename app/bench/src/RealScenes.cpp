@@ -36,11 +36,15 @@ double bytesOf(const std::vector<std::string>& files) {
     return n;
 }
 
-std::vector<std::string> filesIn(const fs::path& folder, const std::string& prefix) {
+// The regular files of folder whose names start with prefix and end with suffix, sorted.
+std::vector<std::string> filesIn(const fs::path& folder, const std::string& prefix,
+                                 const std::string& suffix = {}) {
     std::vector<std::string> out;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(folder, ec)) {
-        if (e.is_regular_file() && e.path().filename().string().rfind(prefix, 0) == 0) {
+        const std::string name = e.path().filename().string();
+        if (e.is_regular_file() && name.rfind(prefix, 0) == 0 && name.size() >= suffix.size() &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
             out.push_back(e.path().string());
         }
     }
@@ -122,6 +126,11 @@ RealScene loadReal(const std::string& id, const std::string& what, const io::Loa
     const auto start = std::chrono::steady_clock::now();
     const io::LoadedVolume loaded = io::loadVolume(request);
     r.loadMs = msSince(start);
+    r.reload = [request] {
+        const auto again = std::chrono::steady_clock::now();
+        io::loadVolume(request);
+        return msSince(again);
+    };
     io::BuiltScene built = io::buildScene(loaded);
     r.bench.id = id;
     r.bench.scene = std::move(built.scene);
@@ -169,8 +178,9 @@ std::vector<RealScene> makeRealScenes(const RealSceneOptions& o, std::vector<std
         io::LoadRequest r;
         r.path = (root / "lidc_idri_0314_ct_subset").string();
         r.threads = o.threads;
+        // The series' .dcm files: the folder also holds a licence and a read-me.
         return loadReal("lidc-chest", "LIDC-IDRI-0314 chest CT", r,
-                        "DICOM, implicit VR little endian", filesIn(r.path, ""));
+                        "DICOM, implicit VR little endian", filesIn(r.path, "", ".dcm"));
     });
     attempt("totalseg-ct", root / "totalseg_example/example_ct_dicom", [&] {
         io::LoadRequest r;
@@ -181,6 +191,9 @@ std::vector<RealScene> makeRealScenes(const RealSceneOptions& o, std::vector<std
         // DCMTK 3.6.7 has no JPEG 2000 decoder: its throughput is measured on the decompressed
         // copy of the same slices.
         s.dicomFiles = filesIn(root / "totalseg_example/example_ct_dicom_uncompressed_gdcm", "CT.");
+        s.dicomNote =
+            "DCMTK 3.6.7 has no JPEG 2000 decoder: its decode of the same slices, "
+            "decompressed by GDCM";
         return s;
     });
     attempt("cthead", root / "stanford_cthead/CThead.nhdr", [&] {

@@ -21,22 +21,6 @@ constexpr double kPaperRatioLo = 2.1, kPaperRatioHi = 2.3;
 
 std::string f(double v, int digits = 3) { return formatNumber(v, digits); }
 
-std::string mdTable(const std::vector<std::string>& header,
-                    const std::vector<std::vector<std::string>>& rows) {
-    std::ostringstream s;
-    s << "|";
-    for (const auto& h : header) s << " " << h << " |";
-    s << "\n|";
-    for (std::size_t i = 0; i < header.size(); ++i) s << " --- |";
-    s << "\n";
-    for (const auto& r : rows) {
-        s << "|";
-        for (const auto& c : r) s << " " << (c.empty() ? "-" : c) << " |";
-        s << "\n";
-    }
-    return s.str();
-}
-
 const ResultRow* find(const BenchReport& r, const std::string& scene, const std::string& method,
                       const std::string& settings, const std::string& group) {
     for (const ResultRow& row : r.table.rows()) {
@@ -46,13 +30,6 @@ const ResultRow* find(const BenchReport& r, const std::string& scene, const std:
         }
     }
     return nullptr;
-}
-
-std::string bytesText(double b) {
-    if (std::isnan(b)) return "";
-    if (b < 1024.0) return f(b, 4) + " B";
-    if (b < 1024.0 * 1024.0) return f(b / 1024.0, 3) + " KiB";
-    return f(b / (1024.0 * 1024.0), 3) + " MiB";
 }
 
 std::string ms(double v) { return std::isnan(v) ? "" : f(v, v >= 100 ? 4 : 3); }
@@ -67,7 +44,7 @@ std::vector<std::string> mainCells(const ResultRow& r) {
             f(r.rmseFit),
             f(r.ssim),
             f(r.psnr),
-            bytesText(r.lightingBytes),
+            ReportWriter::bytesText(r.lightingBytes),
             f(r.ratioToVtkCpuShaded),
             f(r.ratioToVtkGpuShaded)};
 }
@@ -213,9 +190,31 @@ std::vector<GoalResult> ReportWriter::goals(const BenchReport& r) {
     return out;
 }
 
-void ReportWriter::write(const std::string& path, const BenchReport& r) {
+std::string ReportWriter::markdownTable(const std::vector<std::string>& header,
+                                        const std::vector<std::vector<std::string>>& rows) {
     std::ostringstream s;
-    s << "# Diaphane benchmark (`--" << r.plan.modeName << "`)\n\n";
+    s << "|";
+    for (const auto& h : header) s << " " << h << " |";
+    s << "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) s << " --- |";
+    s << "\n";
+    for (const auto& r : rows) {
+        s << "|";
+        for (const auto& c : r) s << " " << (c.empty() ? "-" : c) << " |";
+        s << "\n";
+    }
+    return s.str();
+}
+
+std::string ReportWriter::bytesText(double b) {
+    if (std::isnan(b)) return "";
+    if (b < 1024.0) return f(b, 4) + " B";
+    if (b < 1024.0 * 1024.0) return f(b / 1024.0, 3) + " KiB";
+    return f(b / (1024.0 * 1024.0), 3) + " MiB";
+}
+
+std::string ReportWriter::runHeader(const BenchReport& r) {
+    std::ostringstream s;
     s << "- Command: `" << r.options.commandLine << "`\n";
     s << "- Started: " << r.startedUtc << "; wall time " << f(r.wallSeconds, 4) << " s\n";
     s << "- Machine: " << r.machine.cpuModel << ", " << r.machine.cores << " cores, "
@@ -236,6 +235,13 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                                     (r.vtkGpuDescription.empty() ? "" : "; " + r.vtkGpuDescription)
                               : "skipped (" + r.vtkReason + ")")
       << "\n";
+    return s.str();
+}
+
+void ReportWriter::write(const std::string& path, const BenchReport& r) {
+    std::ostringstream s;
+    s << "# Diaphane benchmark (`--" << r.plan.modeName << "`)\n\n";
+    s << runHeader(r);
     s << "- Plan: images " << r.plan.imageSize << "x" << r.plan.imageSize << ", phantoms "
       << r.plan.phantomSize << " voxels along the largest axis, " << r.plan.frames
       << " timed frames per row after one warm-up (a camera orbit of +-1..3 degrees), ambient "
@@ -253,7 +259,7 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                          : g.met            ? "met"
                                             : "**missed**"});
     }
-    s << mdTable({"goal", "scene", "measured", "verdict"}, grows) << "\n";
+    s << ReportWriter::markdownTable({"goal", "scene", "measured", "verdict"}, grows) << "\n";
 
     s << "## References\n\n";
     s << "Path-traced (delta tracking, next-event estimation, full multiple scattering), traced "
@@ -276,9 +282,10 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
              f(minRmse / sc.referenceRmsNoise),
              f(sc.referenceMs / 1000.0, 3) + " s" + (sc.referenceFromCache ? " (cached)" : "")});
     }
-    s << mdTable({"scene", "volume", "spp", "noise (RMS se)", "mean se", "halves RMSE",
-                  "halves SSIM", "min RMSE / noise", "traced in"},
-                 rrows)
+    s << ReportWriter::markdownTable(
+             {"scene", "volume", "spp", "noise (RMS se)", "mean se", "halves RMSE", "halves SSIM",
+              "min RMSE / noise", "traced in"},
+             rrows)
       << "\n";
 
     const std::vector<std::string> mainHeader = {
@@ -297,24 +304,25 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                 rows.push_back(mainCells(row));
             }
         }
-        s << mdTable(mainHeader, rows) << "\n";
+        s << ReportWriter::markdownTable(mainHeader, rows) << "\n";
         std::vector<std::vector<std::string>> sweep;
         for (const ResultRow& row : r.table.rows()) {
             if (row.scene != sc.id) continue;
             if (row.group == "templates-sweep" ||
                 (row.group == "main" && row.method == "templates")) {
                 sweep.push_back({row.settings, ms(row.msMedian), f(row.ratioToUnlit), f(row.rmse),
-                                 f(row.ssim), f(row.photonsPerSample), bytesText(row.lightingBytes),
-                                 ms(row.msBuild)});
+                                 f(row.ssim), f(row.photonsPerSample),
+                                 ReportWriter::bytesText(row.lightingBytes), ms(row.msBuild)});
             }
         }
         if (sweep.size() > 1) {
             s << "Templates, one factor at a time (default: 8 templates per material, 4 initial "
                  "lights, threshold 0.01, early photon termination at 0.02, float photons, "
                  "multiple-scattering gain on):\n\n"
-              << mdTable({"settings", "ms", "x unlit", "RMSE", "SSIM", "photons / sample",
-                          "template bytes", "generation ms"},
-                         sweep)
+              << ReportWriter::markdownTable(
+                     {"settings", "ms", "x unlit", "RMSE", "SSIM", "photons / sample",
+                      "template bytes", "generation ms"},
+                     sweep)
               << "\n";
         }
         std::vector<std::vector<std::string>> cached;
@@ -327,7 +335,8 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                               f(100.0 * row.editCellsFraction) + "%", ms(row.msMedian),
                               f(row.ratioToUnlit), ms(row.msCheck), f(lookupOnly), f(row.rmse),
                               f(row.ssim), f(row.rmseVsTemplates), f(row.ssimVsTemplates),
-                              bytesText(row.lightingBytes), f(row.ratioToVtkCpuShaded)});
+                              ReportWriter::bytesText(row.lightingBytes),
+                              f(row.ratioToVtkCpuShaded)});
         }
         if (!cached.empty()) {
             s << "templates-cached (build: light volume from scratch; edit: "
@@ -337,7 +346,7 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                  "reaches; `cells` relative to a full build; frame times during a camera orbit, "
                  "which recomputed "
               << sc.cellsRecomputedByCameraMoves << " cells):\n\n"
-              << mdTable(
+              << ReportWriter::markdownTable(
                      {"settings", "build ms", "edit ms", "cells", "frame ms", "x unlit",
                       "of which check ms", "x unlit without check", "RMSE", "SSIM",
                       "RMSE vs templates", "SSIM vs templates", "light volume", "x vtk-cpu-shaded"},
@@ -356,13 +365,13 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
                  std::to_string(g.photonsMax),
              std::to_string(g.packedBytes), std::to_string(g.floatBytes)});
     }
-    s << mdTable(
+    s << ReportWriter::markdownTable(
              {"scene", "materials x templates", "regenerate ms (median)", "min", "max", "runs",
               "setClassification ms", "photons min / mean / max", "bytes packed", "bytes float"},
              reg)
       << "\n";
     const PaperComparison& p = r.paper;
-    s << mdTable(
+    s << ReportWriter::markdownTable(
              {"opacity 0.5, threshold 0.01", "Diaphane", "paper"},
              {{"photons per template (4 initial lights)", std::to_string(p.photonsFourLights),
                "56 to 63"},
@@ -386,13 +395,13 @@ void ReportWriter::write(const std::string& path, const BenchReport& r) {
             rows.push_back({row.volume,
                             std::to_string(row.width) + "x" + std::to_string(row.height),
                             row.method, ms(row.msMedian), f(row.ratioToUnlit), ms(row.msBuild),
-                            bytesText(row.lightingBytes)});
+                            ReportWriter::bytesText(row.lightingBytes)});
         }
         if (rows.empty()) continue;
         s << (std::string(group) == "scaling-volume" ? "Against volume size:\n\n"
                                                      : "Against image size:\n\n")
-          << mdTable({"volume", "image", "method", "ms", "x unlit", "build ms", "lighting data"},
-                     rows)
+          << ReportWriter::markdownTable(
+                 {"volume", "image", "method", "ms", "x unlit", "build ms", "lighting data"}, rows)
           << "\n";
     }
 

@@ -14,8 +14,6 @@
 namespace diaphane::bench {
 namespace {
 
-// The light-volume edit: the edited material's opacity times this.
-constexpr float kEditOpacityFactor = 0.8f;
 // Seeds of the equal-time path tracer, far from the reference's 0 and 1.
 constexpr std::uint64_t kEqualTimeSeed = 1000;
 

@@ -62,6 +62,70 @@ struct VtkPeer::Impl {
     vtkSmartPointer<vtkVolume> volume;
     vtkSmartPointer<vtkRenderer> renderer;
     vtkSmartPointer<vtkRenderWindow> window;
+    vtkSmartPointer<vtkPiecewiseFunction> opacity;
+    vtkSmartPointer<vtkColorTransferFunction> color;
+    std::shared_ptr<const Volume> source;  ///< colour volumes: re-baked on a classification edit
+
+    // The classification as VTK's transfer functions (and, for colour, the baked RGBA).
+    void classify(const Classification& classification, glm::vec3 radiance) {
+        const Volume& v = *source;
+        const double unit = classification.referenceStepMm();
+        opacity->RemoveAllPoints();
+        color->RemoveAllPoints();
+        if (v.isColor()) {
+            // RGB = linear data colour x material colour (per voxel, before interpolation), A =
+            // the luminance the classification reads.
+            auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+            const std::uint8_t* in = v.bytes();
+            for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+                const float lum = v.scalarAt(i);
+                const Optics o = classification.evaluate(lum);
+                for (int c = 0; c < 3; ++c) {
+                    const float linear = srgbDecode(float(in[3 * i + c]) / 255.0f);
+                    out[4 * i + c] = static_cast<unsigned char>(std::lround(
+                        std::clamp(linear * o.color[c] * radiance[c], 0.0f, 1.0f) * 255));
+                }
+                out[4 * i + 3] =
+                    static_cast<unsigned char>(std::lround(std::clamp(lum, 0.0f, 255.0f)));
+            }
+            image->Modified();
+            for (int i = 0; i < kTransferSamples; ++i) {
+                const double s = 255.0 * i / (kTransferSamples - 1);
+                opacity->AddPoint(
+                    s, 1.0 - std::exp(-double(classification.evaluate(s).sigmaT) * unit));
+            }
+            return;
+        }
+        const glm::dvec2 range = v.valueRange();
+        for (int i = 0; i < kTransferSamples; ++i) {
+            const double s = range.x + (range.y - range.x) * i / (kTransferSamples - 1);
+            const Optics o = classification.evaluate(s);
+            opacity->AddPoint(s, 1.0 - std::exp(-double(o.sigmaT) * unit));
+            color->AddRGBPoint(s, o.color.r * radiance.r, o.color.g * radiance.g,
+                               o.color.b * radiance.b);
+        }
+    }
+
+    void light(const Lighting& lighting, const glm::dvec3& target) {
+        renderer->RemoveAllLights();
+        for (const Light& l : lighting.lights) {
+            vtkNew<vtkLight> light;
+            light->SetLightTypeToSceneLight();
+            light->SetColor(l.color.r, l.color.g, l.color.b);
+            light->SetIntensity(l.intensity);
+            if (l.type == LightType::Directional) {
+                light->SetPositional(0);
+                const glm::dvec3 p = target + 1000.0 * l.direction;
+                light->SetPosition(p.x, p.y, p.z);
+                light->SetFocalPoint(target.x, target.y, target.z);
+            } else {
+                light->SetPositional(1);
+                light->SetConeAngle(180.0);
+                light->SetPosition(l.position.x, l.position.y, l.position.z);
+            }
+            renderer->AddLight(light);
+        }
+    }
 
     void setCamera(const Camera& c) {
         vtkCamera* cam = renderer->GetActiveCamera();
@@ -111,44 +175,19 @@ VtkPeer::VtkPeer(const Scene& scene, const Classification& classification, int w
     m.image->SetDimensions(d.x, d.y, d.z);
     m.image->SetSpacing(v.spacing().x, v.spacing().y, v.spacing().z);
     m.image->SetOrigin(0.0, 0.0, 0.0);
-    vtkNew<vtkPiecewiseFunction> opacity;
-    vtkNew<vtkColorTransferFunction> color;
+    m.opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    m.color = vtkSmartPointer<vtkColorTransferFunction>::New();
+    m.source = scene.volume;
     if (v.isColor()) {
-        // RGB = linear data colour x material colour (per voxel, before interpolation), A = the
-        // luminance the classification reads.
         m.image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-        auto* out = static_cast<unsigned char*>(m.image->GetScalarPointer());
-        const std::uint8_t* in = v.bytes();
-        for (std::size_t i = 0; i < v.voxelCount(); ++i) {
-            const float lum = v.scalarAt(i);
-            const Optics o = classification.evaluate(lum);
-            for (int c = 0; c < 3; ++c) {
-                const float linear = srgbDecode(float(in[3 * i + c]) / 255.0f);
-                out[4 * i + c] = static_cast<unsigned char>(
-                    std::lround(std::clamp(linear * o.color[c] * radiance[c], 0.0f, 1.0f) * 255));
-            }
-            out[4 * i + 3] = static_cast<unsigned char>(std::lround(std::clamp(lum, 0.0f, 255.0f)));
-        }
-        for (int i = 0; i < kTransferSamples; ++i) {
-            const double s = 255.0 * i / (kTransferSamples - 1);
-            opacity->AddPoint(s, 1.0 - std::exp(-double(classification.evaluate(s).sigmaT) * unit));
-        }
     } else {
         m.image->AllocateScalars(vtkTypeOf(v.type()), 1);
         std::memcpy(m.image->GetScalarPointer(), v.bytes(), v.byteCount());
-        const glm::dvec2 range = v.valueRange();
-        for (int i = 0; i < kTransferSamples; ++i) {
-            const double s = range.x + (range.y - range.x) * i / (kTransferSamples - 1);
-            const Optics o = classification.evaluate(s);
-            opacity->AddPoint(s, 1.0 - std::exp(-double(o.sigmaT) * unit));
-            color->AddRGBPoint(s, o.color.r * radiance.r, o.color.g * radiance.g,
-                               o.color.b * radiance.b);
-        }
     }
-
+    m.classify(classification, radiance);
     vtkNew<vtkVolumeProperty> property;
-    property->SetScalarOpacity(opacity);
-    if (!v.isColor()) property->SetColor(color);
+    property->SetScalarOpacity(m.opacity);
+    if (!v.isColor()) property->SetColor(m.color);
     property->SetIndependentComponents(v.isColor() ? 0 : 1);
     property->SetScalarOpacityUnitDistance(unit);
     property->SetInterpolationTypeToLinear();
@@ -196,24 +235,7 @@ VtkPeer::VtkPeer(const Scene& scene, const Classification& classification, int w
     m.renderer->AddVolume(m.volume);
     m.renderer->AutomaticLightCreationOff();
     m.renderer->RemoveAllLights();
-    for (const Light& l : scene.lighting.lights) {
-        vtkNew<vtkLight> light;
-        light->SetLightTypeToSceneLight();
-        light->SetColor(l.color.r, l.color.g, l.color.b);
-        light->SetIntensity(l.intensity);
-        if (l.type == LightType::Directional) {
-            light->SetPositional(0);
-            const glm::dvec3 p = scene.camera.target + 1000.0 * l.direction;
-            light->SetPosition(p.x, p.y, p.z);
-            light->SetFocalPoint(scene.camera.target.x, scene.camera.target.y,
-                                 scene.camera.target.z);
-        } else {
-            light->SetPositional(1);
-            light->SetConeAngle(180.0);
-            light->SetPosition(l.position.x, l.position.y, l.position.z);
-        }
-        m.renderer->AddLight(light);
-    }
+    m.light(scene.lighting, scene.camera.target);
     m.window = vtkSmartPointer<vtkRenderWindow>::New();
     m.window->SetOffScreenRendering(1);
     m.window->SetMultiSamples(0);
@@ -255,6 +277,17 @@ std::string VtkPeer::description() const {
     return "vtkGPUVolumeRayCastMapper" + (gl.empty() ? std::string() : " (" + gl + ")");
 }
 
+void VtkPeer::setClassification(const Classification& classification, const Lighting& lighting) {
+    impl_->classify(classification,
+                    lighting.lights.empty() ? glm::vec3(1.0f) : lighting.lights[0].radiance());
+}
+
+void VtkPeer::setLighting(const Lighting& lighting, const glm::dvec3& target) {
+    impl_->light(lighting, target);
+}
+
+double VtkPeer::dataBytes() const { return double(impl_->image->GetActualMemorySize()) * 1024.0; }
+
 void VtkPeer::renderFrame(const Camera& camera) {
     impl_->setCamera(camera);
     impl_->window->Render();
@@ -292,6 +325,9 @@ VtkPeer::VtkPeer(const Scene&, const Classification&, int, int, VtkMapper, bool,
 VtkPeer::~VtkPeer() = default;
 std::string VtkPeer::name() const { return "vtk"; }
 std::string VtkPeer::description() const { return "unavailable"; }
+void VtkPeer::setClassification(const Classification&, const Lighting&) {}
+void VtkPeer::setLighting(const Lighting&, const glm::dvec3&) {}
+double VtkPeer::dataBytes() const { return 0.0; }
 void VtkPeer::renderFrame(const Camera&) {}
 Image VtkPeer::render(const Camera&) { return Image(); }
 

@@ -7,8 +7,10 @@
 namespace diaphane::bench {
 
 /// tiny: a smoke run for the test (seconds); quick: under 10 minutes on a 2-core machine; full:
-/// larger images, every sweep on every scene, longer references.
-enum class BenchMode { Tiny, Quick, Full };
+/// larger images, every sweep on every scene, longer references; real: the real-size scenes
+/// (RealScenes.h) with every cost a user feels (load, first frame, camera move, light change,
+/// material edit, memory), beside DCMTK's decode and VTK's mappers.
+enum class BenchMode { Tiny, Quick, Full, Real };
 
 struct BenchOptions {
     BenchMode mode = BenchMode::Quick;
@@ -30,6 +32,11 @@ struct BenchOptions {
     int frames = 0;
     std::vector<std::string> scenes;  ///< scene ids to run (empty = all)
     bool scaling = true;              ///< the scaling rows
+    // --real only (0 / empty = the plan's).
+    std::vector<int> sizes;            ///< image sizes (width = height)
+    std::vector<std::string> methods;  ///< our methods to time
+    int referenceSize = 0;             ///< the path-traced reference's width = height
+    int resample = -1;                 ///< also resample each scene to n^3; 0 = not; -1 = plan's
 };
 
 /// "a,b,,c" -> {"a", "b", "c"}: the comma lists of the command line (--scenes, --methods, ...).

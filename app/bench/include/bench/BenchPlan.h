@@ -28,6 +28,12 @@ struct BenchPlan {
     std::vector<int> scalingImageSizes;   ///< at phantomSize
     int scalingCachedDownsample = 2;      ///< light-volume resolution of the scaling rows
     int regenerationRuns = 41;            ///< template regeneration timings (median)
+    // The real plan (--real).
+    std::vector<int> realImageSizes;       ///< width = height of the images
+    int realReferenceSize = 128;           ///< the reference's width = height (reduced)
+    int realResample = 512;                ///< each scene also resampled to n^3 (0: not)
+    std::vector<std::string> realMethods;  ///< our methods, by name
+    int loadRuns = 3;                      ///< loads (ours and DCMTK's, alternated) per scene
 
     static BenchPlan forMode(BenchMode mode);
     /// The mode's plan with the options' overrides applied.

@@ -56,6 +56,34 @@ struct PaperComparison {
     std::size_t bytesFourByEight = 0;
 };
 
+/// A real-size scene of the real plan (--real): where it came from, its load against DCMTK's
+/// decode of the same files, and its reference.
+struct RealSceneSummary {
+    std::string id;  ///< lidc-chest, lidc-chest@512, ...
+    std::string description;
+    std::string format;
+    std::string source;
+    std::string volume;  ///< "512x512x48"
+    double voxels = 0.0;
+    double sourceBytes = 0.0;  ///< bytes of the files read
+    int files = 0;
+    int loadRuns = 0;
+    double loadMs = 0.0;  ///< median of io::loadVolume (native scenes; 0 for resampled ones)
+    double loadMsMin = 0.0;
+    bool dcmtkRan = false;
+    double dcmtkMs = 0.0;  ///< median of DcmtkDecode over the same (or, for JPEG 2000, the
+                           ///< decompressed copy of the same) files
+    int dcmtkFiles = 0;
+    std::string dcmtkNote;    ///< why not, or which files
+    double resampleMs = 0.0;  ///< resampledTo (resampled scenes)
+    int referenceSize = 0;
+    int referenceSpp = 0;
+    double referenceRmsNoise = 0.0;
+    double referenceMs = 0.0;
+    bool referenceFromCache = false;
+    std::string referenceImage;
+};
+
 struct BenchReport {
     BenchOptions options;
     BenchPlan plan;
@@ -72,6 +100,9 @@ struct BenchReport {
     std::string vtkGpuDescription;
     std::vector<SceneSummary> scenes;
     std::vector<RegenerationSummary> regeneration;
+    std::vector<RealSceneSummary> real;
+    /// Whether each method's peak RSS was measured on its own (VmHWM reset per method).
+    bool peakResetWorks = false;
     PaperComparison paper;
     std::vector<std::string> notes;
     ResultTable table;

@@ -26,6 +26,9 @@ public:
 private:
     void runRegeneration(BenchContext& c, const BenchScene& scene);
     void runScaling(BenchContext& c);
+    /// The real plan (--real): RealScenes loaded, timed against DCMTK, each run by RealRun.
+    void runReal(BenchContext& c);
+    void writePareto(BenchContext& c) const;
     void log(const std::string& line) const;
 
     BenchOptions options_;

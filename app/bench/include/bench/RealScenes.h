@@ -14,6 +14,7 @@
 // resampledTo() makes the 512^3 version of any of them (trilinear, cell-centred, same physical
 // box), to show how the costs grow with the voxel count.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct RealScene {
     double sourceBytes = 0.0;  ///< bytes of the files read
     /// The DICOM files of the series (for DCMTK's decode of the same files); empty otherwise.
     std::vector<std::string> dicomFiles;
+    /// What dicomFiles are when they are not the files loaded ("the decompressed copy ...").
+    std::string dicomNote;
+    /// Loads the files again as the first load did (io::loadVolume), the volume discarded;
+    /// returns the wall time, ms.
+    std::function<double()> reload;
 };
 
 /// The real scenes whose data is there; those that are not are left out with a note saying why.

@@ -32,6 +32,7 @@ struct Reference {
 class ReferenceCache {
 public:
     explicit ReferenceCache(std::string directory);
+    const std::string& directory() const { return directory_; }
 
     /// The reference of a scene at width x height: from the cache, or traced (and stored).
     /// log receives progress lines.

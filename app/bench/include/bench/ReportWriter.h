@@ -3,6 +3,7 @@
 // notes on what was skipped and why.
 
 #include <string>
+#include <vector>
 
 #include "bench/BenchReport.h"
 
@@ -23,6 +24,14 @@ class ReportWriter {
 public:
     /// Writes the Markdown; throws diaphane::Error naming the file on failure.
     static void write(const std::string& path, const BenchReport& report);
+    /// A Markdown table; empty cells are written as "-".
+    static std::string markdownTable(const std::vector<std::string>& header,
+                                     const std::vector<std::vector<std::string>>& rows);
+    /// "512 B", "3.2 KiB", "18.5 MiB" (empty for NaN).
+    static std::string bytesText(double bytes);
+    /// The run's lines every results.md starts with: command, date, machine, threads, load, GPU
+    /// and VTK rows.
+    static std::string runHeader(const BenchReport& report);
     /// The goals, judged (also for the CLI's summary).
     static std::vector<GoalResult> goals(const BenchReport& report);
 };

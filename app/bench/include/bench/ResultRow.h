@@ -59,6 +59,32 @@ struct ResultRow {
     double spp = kNotApplicable;               ///< pathtrace
     double msGpu = kNotApplicable;             ///< GPU rows: GL_TIME_ELAPSED median
     std::string image;                         ///< PNG, relative to the output folder
+    // The real plan (--real): every cost a user feels, per scene and method, one run.
+    double voxels = kNotApplicable;
+    int referenceSize = 0;  ///< the reference's width = height; errors on images box-filtered
+                            ///< to it (0: the image size)
+    double msLoad = kNotApplicable;   ///< io::loadVolume of the scene's files (median)
+    double msDcmtk = kNotApplicable;  ///< DCMTK's decode of the same DICOM files (median)
+    /// From the loaded volume to the first frame: prepare() with nothing derived yet, then the
+    /// frame (VTK: the mapper set up and its first render).
+    double msFirstFrame = kNotApplicable;
+    /// Light direction changed, to the full-quality frame (prepare() + render).
+    double msLightFrame = kNotApplicable;
+    /// One material's opacity edited, to the full-quality frame (prepare() + render).
+    double msEditFrame = kNotApplicable;
+    /// Peak resident set while the method ran (set up, frames, edits), and its rise over the
+    /// resident set before (ProcessMemory: VmHWM reset per method).
+    double peakRssBytes = kNotApplicable;
+    double rssDeltaBytes = kNotApplicable;
+    /// Every buffer the method's PreparedScene derived (VTK: its copy of the volume).
+    double derivedBytes = kNotApplicable;
+    /// The interleaved unlit frames behind ratio_to_unlit: each pair's ratio lies in
+    /// [ms_min / unlit_ms_max, ms_max / unlit_ms_min].
+    double unlitMsMedian = kNotApplicable;
+    double unlitMsMin = kNotApplicable;
+    double unlitMsMax = kNotApplicable;
+    double ratioToVtkCpu = kNotApplicable;  ///< against vtk-cpu (unshaded)
+    double ratioToVtkGpu = kNotApplicable;  ///< against vtk-gpu (unshaded)
 };
 
 }  // namespace diaphane::bench

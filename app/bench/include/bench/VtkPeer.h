@@ -42,6 +42,14 @@ public:
     /// The mapper class and, for the GPU mapper, the GL renderer.
     std::string description() const;
 
+    /// A material edit as a VTK user makes it: new transfer functions (colour volumes: the RGBA
+    /// re-baked), the radiance of the lighting's first light folded in as at construction.
+    void setClassification(const Classification& classification, const Lighting& lighting);
+    /// A light change: VTK's lights replaced (directional lights aim at target).
+    void setLighting(const Lighting& lighting, const glm::dvec3& target);
+    /// Bytes of the vtkImageData handed to the mapper (its own tables are not counted).
+    double dataBytes() const;
+
     /// Renders one frame and waits for it to finish (the timed unit).
     void renderFrame(const Camera& camera);
     /// Renders and reads the frame back: linear RGB as VTK composited it (8-bit framebuffer).
