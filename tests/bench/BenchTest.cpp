@@ -69,14 +69,16 @@ std::string readFile(const fs::path& p) {
     return s.str();
 }
 
-// One tiny run (seconds, not minutes); ctest runs each test in its own process, so the checks
-// of that run share one test instead of running it three times.
-class TinyRun {
+// One bench run into a fresh folder, removed afterwards; ctest runs each test in its own
+// process, so the checks of one run share one test instead of running it several times.
+class BenchRunInTempDir {
 public:
-    TinyRun() : dir_(test::makeTempDir("diaphane-bench")) {
-        result_ = run("bench --tiny --no-data --out " + dir_);
+    /// args: the command line without --out (added, naming the folder).
+    explicit BenchRunInTempDir(const std::string& args)
+        : dir_(test::makeTempDir("diaphane-bench")) {
+        result_ = run(args + " --out " + dir_);
     }
-    ~TinyRun() {
+    ~BenchRunInTempDir() {
         std::error_code ec;
         fs::remove_all(dir_, ec);
     }
@@ -87,6 +89,9 @@ private:
     std::string dir_;
     Result result_;
 };
+
+// The tiny run: seconds, not minutes.
+using TinyRun = BenchRunInTempDir;
 
 void expectEveryFile(const TinyRun& t) {
     const fs::path d(t.dir());
@@ -166,7 +171,7 @@ void expectReport(const TinyRun& t) {
 }
 
 TEST(BenchRun, TinyRunWritesEveryFileWithThePromisedColumnsAndAReport) {
-    const TinyRun t;
+    const TinyRun t("bench --tiny --no-data");
     ASSERT_EQ(t.result().exitCode, 0) << t.result().output;
     {
         SCOPED_TRACE("files");
@@ -184,26 +189,11 @@ TEST(BenchRun, TinyRunWritesEveryFileWithThePromisedColumnsAndAReport) {
 
 // The real plan on the LIDC chest as loaded and resampled down to 32^3, two methods at 64x64:
 // every column, sane values, ratio columns that follow from the times, the report and plots.
-class RealPlanRun {
-public:
-    explicit RealPlanRun(const std::string& data) : dir_(test::makeTempDir("diaphane-bench-real")) {
-        result_ = run("bench --real --data " + data +
-                      " --scenes lidc-chest,lidc-chest@32 --resample 32 --sizes 64 "
-                      "--methods unlit,phong --reference-size 32 --max-spp 16 --frames 5 "
-                      "--threads 2 --out " +
-                      dir_);
-    }
-    ~RealPlanRun() {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    const std::string& dir() const { return dir_; }
-    const Result& result() const { return result_; }
-
-private:
-    std::string dir_;
-    Result result_;
-};
+std::string realPlanArgs(const std::string& data) {
+    return "bench --real --data " + data +
+           " --scenes lidc-chest,lidc-chest@32 --resample 32 --sizes 64 --methods unlit,phong "
+           "--reference-size 32 --max-spp 16 --frames 5 --threads 2";
+}
 
 using CsvRow = std::map<std::string, std::string>;
 
@@ -233,7 +223,7 @@ TEST(BenchReal, RealPlanWritesEveryCostWithConsistentRatios) {
     if (!data || !fs::exists(fs::path(*data) / "lidc_idri_0314_ct_subset")) {
         GTEST_SKIP() << "no LIDC series under " << (data ? *data : "../shared/data");
     }
-    const RealPlanRun t(*data);
+    const BenchRunInTempDir t(realPlanArgs(*data));
     ASSERT_EQ(t.result().exitCode, 0) << t.result().output;
     std::vector<std::string> header;
     const std::vector<CsvRow> rows = readCsv(fs::path(t.dir()) / "results.csv", header);

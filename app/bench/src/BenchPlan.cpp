@@ -50,8 +50,10 @@ BenchPlan BenchPlan::forMode(BenchMode mode) {
             // realReferenceSize and cached; the images are box-filtered to it for the errors.
             p.modeName = "real";
             p.frames = 9;
-            p.referencePassSpp = 32;
-            p.referenceMaxSpp = 512;
+            // 128^2 on the LIDC chest: 256 spp gave RMS noise 0.015, so the 0.004 goal needs
+            // about 3500 spp (minutes once, then cached).
+            p.referencePassSpp = 64;
+            p.referenceMaxSpp = 4096;
             p.referenceTargetNoise = 0.004;
             p.realImageSizes = {512, 1024};
             p.realReferenceSize = 128;
