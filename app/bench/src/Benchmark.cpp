@@ -204,6 +204,7 @@ void Benchmark::runReal(BenchContext& c) {
                 if (d.ran) {
                     dcmtk.ms.push_back(d.ms);
                     base.dcmtkFiles = d.files;
+                    base.dcmtkPixelBytes = d.pixelBytes;
                 } else {
                     base.dcmtkNote = d.error;
                 }
@@ -222,7 +223,8 @@ void Benchmark::runReal(BenchContext& c) {
         }
         if (base.files == 0) base.files = base.dcmtkFiles;
         log("  " + bs.id + ": load " + formatNumber(base.loadMs, 4) + " ms" +
-            (base.dcmtkRan ? ", DCMTK decode " + formatNumber(base.dcmtkMs, 4) + " ms"
+            (base.dcmtkRan ? ", DCMTK decode " + formatNumber(base.dcmtkMs, 4) + " ms (" +
+                                 formatNumber(base.dcmtkPixelBytes / 1e6, 4) + " MB of pixels)"
                            : " (" + base.dcmtkNote + ")"));
         if (wanted(bs.id)) {
             RealRun(c, bs, base, log_).run();

@@ -14,7 +14,10 @@ namespace {
 constexpr double kLoadGoal = 0.8;  // our load throughput at least this x DCMTK's decode
 
 std::string f(double v, int digits = 3) { return formatNumber(v, digits); }
-std::string ms(double v) { return std::isnan(v) ? "" : f(v, v >= 100 ? 4 : 3); }
+std::string ms(double v) {
+    if (std::isnan(v)) return "";
+    return v >= 1000.0 ? std::to_string(std::lround(v)) : f(v, v >= 100 ? 4 : 3);
+}
 std::string mib(double b) { return std::isnan(b) ? "" : f(b / 1048576.0, 4); }
 
 const ResultRow* find(const BenchReport& r, const std::string& scene, const std::string& method,

@@ -74,8 +74,9 @@ struct RealSceneSummary {
     double dcmtkMs = 0.0;  ///< median of DcmtkDecode over the same (or, for JPEG 2000, the
                            ///< decompressed copy of the same) files
     int dcmtkFiles = 0;
-    std::string dcmtkNote;    ///< why not, or which files
-    double resampleMs = 0.0;  ///< resampledTo (resampled scenes)
+    double dcmtkPixelBytes = 0.0;  ///< pixel data DCMTK decoded (one run)
+    std::string dcmtkNote;         ///< why not, or which files
+    double resampleMs = 0.0;       ///< resampledTo (resampled scenes)
     int referenceSize = 0;
     int referenceSpp = 0;
     double referenceRmsNoise = 0.0;
