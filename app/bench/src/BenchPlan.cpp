@@ -1,5 +1,7 @@
 #include "bench/BenchPlan.h"
 
+#include <algorithm>
+
 namespace diaphane::bench {
 
 BenchPlan BenchPlan::forMode(BenchMode mode) {
@@ -76,6 +78,8 @@ BenchPlan BenchPlan::forOptions(const BenchOptions& o) {
     if (!o.methods.empty()) p.realMethods = o.methods;
     if (o.referenceSize > 0) p.realReferenceSize = o.referenceSize;
     if (o.resample >= 0) p.realResample = o.resample;
+    // The images are box-filtered down to the reference: it can be no larger than the smallest.
+    for (int n : p.realImageSizes) p.realReferenceSize = std::min(p.realReferenceSize, n);
     if (!o.scaling || o.mode == BenchMode::Real) {
         p.scalingVolumeSizes.clear();
         p.scalingImageSizes.clear();

@@ -145,7 +145,17 @@ void RealRun::run() {
     }
     for (int size : c_.plan.realImageSizes) {
         c_.report.loadMax = std::max(c_.report.loadMax, loadAverage1());
-        for (Method m : ours) ourMethod(m, size);
+        for (Method m : ours) {
+            try {
+                ourMethod(m, size);
+            } catch (const std::exception& e) {
+                // One method failing (memory, a solver's limit) leaves the others measured.
+                c_.report.notes.push_back(bs_.id + " at " + sizeText(size) + ": " +
+                                          std::string(methodName(m)) + " failed: " + e.what());
+                log("  " + sizeText(size) + " " + std::string(methodName(m)) +
+                    " failed: " + e.what());
+            }
+        }
         if (c_.vtk) {
             for (VtkMapper mapper : {VtkMapper::Cpu, VtkMapper::Gpu}) {
                 for (bool shaded : {false, true}) {
