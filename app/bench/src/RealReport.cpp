@@ -53,6 +53,11 @@ std::vector<GoalResult> RealReport::goals(const BenchReport& r) {
             g.measured = "ours " + ms(s.loadMs) + " ms, DCMTK " + ms(s.dcmtkMs) +
                          " ms: " + f(100.0 * ratio, 3) + "%";
             g.met = ratio >= kLoadGoal;
+            // DCMTK read other files (an uncompressed copy): a floor, not the same work.
+            if (!s.dcmtkNote.empty()) {
+                g.measurable = false;
+                g.measured += " (" + s.dcmtkNote + ")";
+            }
         } else {
             g.measurable = false;
             g.measured = s.dcmtkNote;

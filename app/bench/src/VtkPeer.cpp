@@ -77,11 +77,15 @@ struct VtkPeer::Impl {
             // the luminance the classification reads.
             auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
             const std::uint8_t* in = v.bytes();
+            float decode[256];
+            for (int k = 0; k < 256; ++k) decode[k] = srgbDecode(float(k) / 255.0f);
             for (std::size_t i = 0; i < v.voxelCount(); ++i) {
                 const float lum = v.scalarAt(i);
-                const Optics o = classification.evaluate(lum);
+                // The table, as a VTK user would bake with a lookup table (exact evaluation per
+                // voxel made a colour edit take seconds).
+                const Optics o = classification.lookup(lum);
                 for (int c = 0; c < 3; ++c) {
-                    const float linear = srgbDecode(float(in[3 * i + c]) / 255.0f);
+                    const float linear = decode[in[3 * i + c]];
                     out[4 * i + c] = static_cast<unsigned char>(std::lround(
                         std::clamp(linear * o.color[c] * radiance[c], 0.0f, 1.0f) * 255));
                 }
