@@ -1,5 +1,7 @@
 #include "bench/BenchPlan.h"
 
+#include <algorithm>
+
 namespace diaphane::bench {
 
 BenchPlan BenchPlan::forMode(BenchMode mode) {
@@ -45,6 +47,23 @@ BenchPlan BenchPlan::forMode(BenchMode mode) {
             p.scalingImageSizes = {128, 256, 512};
             p.regenerationRuns = 101;
             break;
+        case BenchMode::Real:
+            // The real-size scenes at the window sizes users have. References are traced once at
+            // realReferenceSize and cached; the images are box-filtered to it for the errors.
+            p.modeName = "real";
+            p.frames = 9;
+            // 128^2 on the LIDC chest: 256 spp gave RMS noise 0.015, so the 0.004 goal needs
+            // about 3500 spp (minutes once, then cached).
+            p.referencePassSpp = 64;
+            p.referenceMaxSpp = 4096;
+            p.referenceTargetNoise = 0.004;
+            p.realImageSizes = {512, 1024};
+            p.realReferenceSize = 128;
+            p.realResample = 512;
+            p.realMethods = {"unlit",   "phong",     "shadow",
+                             "fluence", "templates", "templates-cached"};
+            p.regenerationRuns = 0;
+            break;
     }
     return p;
 }
@@ -55,7 +74,13 @@ BenchPlan BenchPlan::forOptions(const BenchOptions& o) {
     if (o.phantomSize > 0) p.phantomSize = o.phantomSize;
     if (o.referenceMaxSpp > 0) p.referenceMaxSpp = o.referenceMaxSpp;
     if (o.frames > 0) p.frames = o.frames;
-    if (!o.scaling) {
+    if (!o.sizes.empty()) p.realImageSizes = o.sizes;
+    if (!o.methods.empty()) p.realMethods = o.methods;
+    if (o.referenceSize > 0) p.realReferenceSize = o.referenceSize;
+    if (o.resample >= 0) p.realResample = o.resample;
+    // The images are box-filtered down to the reference: it can be no larger than the smallest.
+    for (int n : p.realImageSizes) p.realReferenceSize = std::min(p.realReferenceSize, n);
+    if (!o.scaling || o.mode == BenchMode::Real) {
         p.scalingVolumeSizes.clear();
         p.scalingImageSizes.clear();
     }
