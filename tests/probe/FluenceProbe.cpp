@@ -10,7 +10,9 @@
 //
 // Configuration keys (FluenceSettings): cell (mm, 0 = the plan's rule), f (cells of f voxels),
 // across (cells across the largest extent), budget (most cells), avg (averaged sweeps), coarse
-// (1: the coarse first level that follows an edit, coarse-across and coarse-iter its size).
+// (1: the coarse first level that follows an edit, coarse-across and coarse-iter its size),
+// steps (camera-ray step factors, '/'-separated, rendered from the same solve), nojitter (1: the
+// same without the per-pixel jitter).
 
 #include <algorithm>
 #include <chrono>
@@ -185,6 +187,31 @@ int main(int argc, char** argv) {
                             ls.converged ? "" : " NOT CONVERGED");
             std::printf("\n");
             writePng(out + "/" + bs.id + "-config" + std::to_string(ci) + ".png", img);
+            // The same solved fluence through other camera-ray steps (`steps=0.25/0.125`) and
+            // without the per-pixel jitter (`nojitter=1`): what the ray's quadrature costs.
+            const auto steps = kv.find("steps");
+            std::vector<double> factors;
+            if (steps != kv.end()) {
+                std::stringstream ss(steps->second);
+                std::string f;
+                while (std::getline(ss, f, '/')) factors.push_back(std::atof(f.c_str()));
+            }
+            if (number(kv, "nojitter", 0) != 0) factors.push_back(-fs.stepFactor);
+            for (const double factor : factors) {
+                RenderSettings rf = fs;
+                rf.stepFactor = std::abs(factor);
+                rf.jitter = factor > 0.0;
+                const Image other = fluence.CpuRayCaster::render(scene.camera, size, size, rf);
+                char label[64];
+                std::snprintf(label, sizeof label, "step %.3g%s", rf.stepFactor,
+                              rf.jitter ? "" : ", no jitter");
+                row(bs.id, "fluence, same solve", label, 0.0, 0.0, compareImages(other, ref.image),
+                    cp.raw.rmse);
+                writePng(out + "/" + bs.id + "-config" + std::to_string(ci) + "-step" +
+                             std::to_string(rf.stepFactor) + (rf.jitter ? "" : "-nojitter") +
+                             ".png",
+                         other);
+            }
         }
     }
     return 0;
