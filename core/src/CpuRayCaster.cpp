@@ -115,6 +115,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     // Segments between lattice points t0 + (jitter + n) ds, each sampled at its midpoint and
     // weighted by its own length, so a homogeneous medium gives exactly exp(-sigma_t L).
     double a = t0;
+    double emptyFrom = -1.0;  // the midpoint of the last segment sampled empty, if the last
+    double denseSigma = 0.0;  // sigma_t of the last segment if it was split into parts
     double next = t0 + double(jitter) * ds;
     if (next <= t0) next = t0 + ds;
     while (a < t1) {
@@ -138,6 +140,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
                     if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
                 }
                 ++r.stats.skippedBlocks;
+                emptyFrom = -1.0;
+                denseSigma = 0.0;
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
                 if (tExit > next) {
@@ -153,23 +157,66 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         }
         const glm::vec3 pv(p);
         if (cut && cut->cutAt(pv)) {  // the scissors took it: as if empty
+            emptyFrom = -1.0;
+            denseSigma = 0.0;
             a = b;
             next += ds;
             continue;
         }
         const Optics optics = classification.lookup(sampler.scalar(pv));
         ++r.stats.samples;
+        // Composites [from, to] in `parts` parts, each classified and shaded at its midpoint.
+        auto compositeParts = [&](double from, double to, int parts) {
+            r.stats.samples += std::uint64_t(parts);
+            for (int k = 0; k < parts; ++k) {
+                const double pa = from + (to - from) * k / parts;
+                const double pb = from + (to - from) * (k + 1) / parts;
+                const double pt = 0.5 * (pa + pb);
+                const glm::vec3 q(o + pt * d);
+                const Optics op = classification.lookup(sampler.scalar(q));
+                if (!(op.sigmaT > 0.0f)) continue;
+                const double x = double(op.sigmaT) * (pb - pa);
+                glm::vec3 c = op.color;
+                if (sampler.hasColor()) c *= sampler.color(q);
+                const glm::dvec3 world = ray.origin + pt * ray.direction;
+                const glm::vec3 scattered =
+                    shade(s.method, q, world, toEye, c, op.material, T, s, templates, lightVolume,
+                          fluence, r.stats.templates);
+                C += (T * -std::expm1(-x)) * glm::dvec3(scattered);
+                T *= std::exp(-x);
+            }
+        };
+        // Method fluence splits an optically thick segment into parts (fluenceParts), from the
+        // midpoint of an empty segment before it, and the near half of an empty segment after
+        // it: a surface in the half of a segment its midpoint misses is found by the parts.
+        const bool split = s.method == Method::Fluence;
         if (optics.sigmaT > 0.0f) {
-            const double x = double(optics.sigmaT) * (b - a);
-            const double alpha = -std::expm1(-x);
-            glm::vec3 c = optics.color;
-            if (sampler.hasColor()) c *= sampler.color(pv);
-            const glm::dvec3 world = ray.origin + tm * ray.direction;
-            const glm::vec3 scattered = shade(s.method, pv, world, toEye, c, optics.material, T, s,
-                                              templates, lightVolume, fluence, r.stats.templates);
-            C += (T * alpha) * glm::dvec3(scattered);
-            T *= std::exp(-x);
+            const double back = split && emptyFrom >= 0.0 ? emptyFrom : a;
+            const int parts = split ? raycast::fluenceParts(double(optics.sigmaT) * (b - back)) : 1;
+            emptyFrom = -1.0;
+            denseSigma = parts > 1 ? double(optics.sigmaT) : 0.0;
+            if (parts > 1) {
+                compositeParts(back, b, parts);
+            } else {
+                const double x = double(optics.sigmaT) * (b - a);
+                const double alpha = -std::expm1(-x);
+                glm::vec3 c = optics.color;
+                if (sampler.hasColor()) c *= sampler.color(pv);
+                const glm::dvec3 world = ray.origin + tm * ray.direction;
+                const glm::vec3 scattered =
+                    shade(s.method, pv, world, toEye, c, optics.material, T, s, templates,
+                          lightVolume, fluence, r.stats.templates);
+                C += (T * alpha) * glm::dvec3(scattered);
+                T *= std::exp(-x);
+            }
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
+        } else {
+            if (split && denseSigma > 0.0) {
+                compositeParts(a, tm, raycast::fluenceParts(denseSigma * (tm - a)));
+                if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
+            }
+            denseSigma = 0.0;
+            emptyFrom = tm;
         }
         a = b;
         next += ds;

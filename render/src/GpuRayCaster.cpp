@@ -117,7 +117,7 @@ struct GpuRayCaster::Impl {
     struct Target {
         GlFramebuffer frame;
         GlTexture rayColor;   // RGBA32F: C, T
-        GlTexture rayCursor;  // RG32F: segment start, lattice index
+        GlTexture rayCursor;  // RGBA32F: segment start, lattice index, fluence parts state
     };
     Target fullTarget;
     Target previewTarget;
@@ -232,7 +232,7 @@ struct GpuRayCaster::Impl {
             t.frame.color().setSampling(GL_LINEAR);  // present() stretches previews
             const glm::ivec3 s(size, 1);
             t.rayColor = GlTexture::create(GL_TEXTURE_2D, GL_RGBA32F, s, "the ray colour state");
-            t.rayCursor = GlTexture::create(GL_TEXTURE_2D, GL_RG32F, s, "the ray cursor state");
+            t.rayCursor = GlTexture::create(GL_TEXTURE_2D, GL_RGBA32F, s, "the ray cursor state");
         }
         return t;
     }
@@ -461,7 +461,7 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
     glBindImageTexture(binding::kRayColorImage, target.rayColor.id(), 0, GL_FALSE, 0, GL_READ_WRITE,
                        GL_RGBA32F);
     glBindImageTexture(binding::kRayCursorImage, target.rayCursor.id(), 0, GL_FALSE, 0,
-                       GL_READ_WRITE, GL_RG32F);
+                       GL_READ_WRITE, GL_RGBA32F);
     glBindFramebuffer(GL_FRAMEBUFFER, target.frame.id());
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_BLEND);

@@ -16,7 +16,7 @@
 #include "work.glsl"
 
 layout(rgba32f, binding = 2) uniform image2D uRayColor;  // xyz: voxel of the best sample, w: value
-layout(rg32f, binding = 3) uniform image2D uRayCursor;   // x: segment start a, y: lattice n
+layout(rgba32f, binding = 3) uniform image2D uRayCursor;  // x: segment start a, y: lattice n
 
 layout(location = 0) out vec4 fragColor;
 

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/Clipping.h"
 #include "core/FluenceSettings.h"
 #include "core/Methods.h"
@@ -16,6 +19,12 @@ using shared::kPhongShininess;
 using shared::kPhongSpecular;
 using shared::kShadowMaxOpticalDepth;
 using shared::kTerminationTransmittance;
+/// Method fluence: the parts a ray segment of this optical depth is split into, each sampled
+/// at its own midpoint (kFluenceSegmentOpticalDepth at most, kFluenceMaxParts parts).
+inline int fluenceParts(double opticalDepth) {
+    const double parts = std::ceil(opticalDepth / double(shared::kFluenceSegmentOpticalDepth));
+    return parts > 1.0 ? int(std::min(parts, double(shared::kFluenceMaxParts))) : 1;
+}
 }  // namespace raycast
 
 /// Shared constants of the CPU and GPU template estimators (METHOD.md §4).

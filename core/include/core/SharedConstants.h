@@ -32,7 +32,12 @@
     /* Templates are chosen per cell of this many cells per voxel along each axis. */             \
     INT(kChoiceCellsPerVoxel, 4)                                                                  \
     /* A point light's radiance() holds at this distance (mm); inverse square beyond. */          \
-    FLOAT(kPointReferenceMm, 1000.0f)
+    FLOAT(kPointReferenceMm, 1000.0f)                                                             \
+    /* Method fluence: a ray segment optically thicker than this is split into parts (at most */  \
+    /* kFluenceMaxParts), each sampled at its own midpoint: the light falls off within a mean */ \
+    /* free path of a lit surface, and one sample per thick segment misjudges it. */             \
+    FLOAT(kFluenceSegmentOpticalDepth, 0.25f)                                                     \
+    INT(kFluenceMaxParts, 8)
 // clang-format on
 
 namespace diaphane::shared {
