@@ -176,12 +176,22 @@ int main(int argc, char** argv) {
             const PrepareResult prep = fluence.prepareFor(fs, po);
             const double ms = msSince(t0), cpu = cpuMs() - c0;
             const FluenceStats& st = prep.fluence;
+            double frame = cpuMs();
             const Image img = fluence.CpuRayCaster::render(scene.camera, size, size, fs);
+            frame = cpuMs() - frame;
+            // A camera move's cost against unlit's, same caster and step (CPU time).
+            RenderSettings unlit = fs;
+            unlit.method = Method::Unlit;
+            double unlitFrame = cpuMs();
+            fluence.CpuRayCaster::render(scene.camera, size, size, unlit);
+            unlitFrame = cpuMs() - unlitFrame;
             const ImageComparison c = compareImages(img, ref.image);
             std::string opts = configs[ci].empty() ? "defaults" : configs[ci];
             row(bs.id, coarse ? "fluence, coarse level" : "fluence", opts, ms, cpu, c, cp.raw.rmse);
-            std::printf("    %s; T %.0f ms, cells %.0f ms, solve %.0f ms",
-                        st.plan.describe().c_str(), st.msTransmittance, st.msCells, st.msSolve);
+            std::printf(
+                "    %s; T %.0f ms, cells %.0f ms, solve %.0f ms; frame CPU %.0f ms, unlit %.0f ms",
+                st.plan.describe().c_str(), st.msTransmittance, st.msCells, st.msSolve, frame,
+                unlitFrame);
             for (const FluenceLightStats& ls : st.lights)
                 std::printf("; %d iterations (%d CG)%s", ls.iterations, ls.diffusionIterations,
                             ls.converged ? "" : " NOT CONVERGED");
