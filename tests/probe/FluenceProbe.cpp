@@ -10,7 +10,9 @@
 //
 // Configuration keys (FluenceSettings): cell (mm, 0 = the plan's rule), f (cells of f voxels),
 // across (cells across the largest extent), budget (most cells), avg (averaged sweeps), coarse
-// (1: the coarse first level that follows an edit, coarse-across and coarse-iter its size).
+// (1: the coarse first level that follows an edit, coarse-across and coarse-iter its size),
+// steps (camera-ray step factors, '/'-separated, rendered from the same solve), nojitter (1: the
+// same without the per-pixel jitter).
 
 #include <algorithm>
 #include <chrono>
@@ -174,17 +176,52 @@ int main(int argc, char** argv) {
             const PrepareResult prep = fluence.prepareFor(fs, po);
             const double ms = msSince(t0), cpu = cpuMs() - c0;
             const FluenceStats& st = prep.fluence;
+            double frame = cpuMs();
             const Image img = fluence.CpuRayCaster::render(scene.camera, size, size, fs);
+            frame = cpuMs() - frame;
+            // A camera move's cost against unlit's, same caster and step (CPU time).
+            RenderSettings unlit = fs;
+            unlit.method = Method::Unlit;
+            double unlitFrame = cpuMs();
+            fluence.CpuRayCaster::render(scene.camera, size, size, unlit);
+            unlitFrame = cpuMs() - unlitFrame;
             const ImageComparison c = compareImages(img, ref.image);
             std::string opts = configs[ci].empty() ? "defaults" : configs[ci];
             row(bs.id, coarse ? "fluence, coarse level" : "fluence", opts, ms, cpu, c, cp.raw.rmse);
-            std::printf("    %s; T %.0f ms, cells %.0f ms, solve %.0f ms",
-                        st.plan.describe().c_str(), st.msTransmittance, st.msCells, st.msSolve);
+            std::printf(
+                "    %s; T %.0f ms, cells %.0f ms, solve %.0f ms; frame CPU %.0f ms, unlit %.0f ms",
+                st.plan.describe().c_str(), st.msTransmittance, st.msCells, st.msSolve, frame,
+                unlitFrame);
             for (const FluenceLightStats& ls : st.lights)
                 std::printf("; %d iterations (%d CG)%s", ls.iterations, ls.diffusionIterations,
                             ls.converged ? "" : " NOT CONVERGED");
             std::printf("\n");
             writePng(out + "/" + bs.id + "-config" + std::to_string(ci) + ".png", img);
+            // The same solved fluence through other camera-ray steps (`steps=0.25/0.125`) and
+            // without the per-pixel jitter (`nojitter=1`): what the ray's quadrature costs.
+            const auto steps = kv.find("steps");
+            std::vector<double> factors;
+            if (steps != kv.end()) {
+                std::stringstream ss(steps->second);
+                std::string f;
+                while (std::getline(ss, f, '/')) factors.push_back(std::atof(f.c_str()));
+            }
+            if (number(kv, "nojitter", 0) != 0) factors.push_back(-fs.stepFactor);
+            for (const double factor : factors) {
+                RenderSettings rf = fs;
+                rf.stepFactor = std::abs(factor);
+                rf.jitter = factor > 0.0;
+                const Image other = fluence.CpuRayCaster::render(scene.camera, size, size, rf);
+                char label[64];
+                std::snprintf(label, sizeof label, "step %.3g%s", rf.stepFactor,
+                              rf.jitter ? "" : ", no jitter");
+                row(bs.id, "fluence, same solve", label, 0.0, 0.0, compareImages(other, ref.image),
+                    cp.raw.rmse);
+                writePng(out + "/" + bs.id + "-config" + std::to_string(ci) + "-step" +
+                             std::to_string(rf.stepFactor) + (rf.jitter ? "" : "-nojitter") +
+                             ".png",
+                         other);
+            }
         }
     }
     return 0;
