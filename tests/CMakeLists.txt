@@ -23,6 +23,7 @@ add_executable(core_tests
     core/ImageTest.cpp
     core/IntensityProjectionTest.cpp
     core/KeyLightTest.cpp
+    core/LabelRenderTest.cpp
     core/LightVolumeTest.cpp
     core/MaterialFromPointTest.cpp
     core/MeasurementsTest.cpp

@@ -7,6 +7,7 @@
 
 #include "core/Error.h"
 #include "core/IntensityProjection.h"
+#include "core/LabelOptics.h"
 #include "core/Parallel.h"
 #include "core/PixelJitter.h"
 #include "core/ShadowRay.h"
@@ -34,7 +35,8 @@ float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye)
     // direction * diag(spacing), so dividing by the spacing first leaves the rotation alone.
     const VolumeSampler& sampler = p_.sampler();
     const glm::dvec3 g = p_.worldFromVoxelLinear() *
-                         (glm::dvec3(sampler.gradient(voxel)) / glm::dvec3(sampler.spacing()));
+                         (glm::dvec3(shadingGradient(sampler, p_.classification(), voxel)) /
+                          glm::dvec3(sampler.spacing()));
     const double mag = glm::length(g);
     const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, float(mag));
     if (w <= 0.0f) return 1.0f;
@@ -157,7 +159,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             next += ds;
             continue;
         }
-        const Optics optics = classification.lookup(sampler.scalar(pv));
+        const Optics optics = opticsAt(sampler, classification, pv);
         ++r.stats.samples;
         if (optics.sigmaT > 0.0f) {
             const double x = double(optics.sigmaT) * (b - a);

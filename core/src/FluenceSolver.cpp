@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/Hashing.h"
+#include "core/LabelOptics.h"
 #include "core/Parallel.h"
 #include "core/PathTracer.h"
 #include "core/PhotonTally.h"
@@ -91,7 +92,7 @@ float FluenceSolver::transmittanceAt(glm::vec3 voxel, int light) const {
     double tau = 0.0;
     for (int k = 0; k < steps; ++k) {
         const glm::vec3 q(v + ((k + 0.5) / steps * len) * dv);
-        tau += classification_.lookup(sampler_.scalar(q)).sigmaT;
+        tau += opticsAt(sampler_, classification_, q).sigmaT;
     }
     tau *= len / steps;
     const float beyond = len < cell ? 1.0f : t->sample(glm::vec3(v + len * dv));
@@ -135,7 +136,7 @@ SceneOptics FluenceSolver::measureOptics(const Classification& classification,
                 const std::uint64_t index = (std::uint64_t(bz) * blocks.y + by) * blocks.x + bx;
                 const glm::vec3 v = glm::vec3(b * stride) - 0.5f + jitter(index, 0) * float(stride);
                 if (v.x > dims.x - 0.5f || v.y > dims.y - 0.5f || v.z > dims.z - 0.5f) continue;
-                const Optics o = classification.lookup(sampler_.scalar(v));
+                const Optics o = opticsAt(sampler_, classification, v);
                 if (!(o.sigmaT > 0.0f)) continue;
                 occupied[index] = 1;
                 glm::vec3 albedo = o.color;
@@ -238,7 +239,7 @@ FluenceSolver::CellSums FluenceSolver::accumulateCells(
                             const glm::vec3 v =
                                 corner + (glm::vec3(sx, sy, sz) + jitter(c, k)) * strata;
                             if (v.x > hi.x || v.y > hi.y || v.z > hi.z) continue;
-                            const Optics o = classification.lookup(sampler_.scalar(v));
+                            const Optics o = opticsAt(sampler_, classification, v);
                             if (!(o.sigmaT > 0.0f)) continue;
                             glm::vec3 albedo = o.color;
                             if (sampler_.hasColor()) albedo *= sampler_.color(v);

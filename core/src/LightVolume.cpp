@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/LabelOptics.h"
 #include "core/Parallel.h"
 #include "core/ShadowRay.h"
 #include "core/TemplateEstimator.h"
@@ -162,7 +163,7 @@ bool LightVolume::buildTransmittance(const Classification& classification, const
                     double tau = 0.0;
                     for (int k = 0; k < subSteps; ++k) {
                         const glm::vec3 q(p + ((k + 0.5) / subSteps * len) * dv);
-                        tau += classification.lookup(sampler_.scalar(q)).sigmaT * (len / subSteps);
+                        tau += opticsAt(sampler_, classification, q).sigmaT * (len / subSteps);
                     }
                     double upstream = 1.0;
                     if (t1 > stepMm && n > 0) {

@@ -8,6 +8,7 @@
 #include "core/Check.h"
 #include "core/Error.h"
 #include "core/Hashing.h"
+#include "core/LabelOptics.h"
 #include "core/OrthonormalBasis.h"
 #include "core/Parallel.h"
 
@@ -77,12 +78,12 @@ PathTracer::VoxelRay PathTracer::toVoxel(glm::dvec3 worldOrigin, glm::dvec3 worl
 }
 
 float PathTracer::sigmaT(glm::vec3 voxel) const {
-    return p_.classification().lookup(p_.sampler().scalar(voxel)).sigmaT;
+    return opticsAt(p_.sampler(), p_.classification(), voxel).sigmaT;
 }
 
 glm::vec3 PathTracer::albedo(glm::vec3 voxel) const {
     const VolumeSampler& sampler = p_.sampler();
-    glm::vec3 c = p_.classification().lookup(sampler.scalar(voxel)).color;
+    glm::vec3 c = opticsAt(sampler, p_.classification(), voxel).color;
     if (sampler.hasColor()) c *= sampler.color(voxel);
     return c;
 }

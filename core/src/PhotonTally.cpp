@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/Hashing.h"
+#include "core/LabelOptics.h"
 #include "core/OrthonormalBasis.h"
 #include "core/Parallel.h"
 #include "core/PathTracer.h"
@@ -130,7 +131,7 @@ void PhotonTally::tracePhoton(std::uint64_t index) {
                 if (mu <= 0.0f) return true;
                 for (double t = a + rng.freePath(mu); t < b; t += rng.freePath(mu)) {
                     const glm::vec3 p(ov + t * dv);
-                    if (rng.uniform() * mu < classification_.lookup(sampler_.scalar(p)).sigmaT) {
+                    if (rng.uniform() * mu < opticsAt(sampler_, classification_, p).sigmaT) {
                         hitT = t;
                         hit = p;
                         collided = true;
@@ -146,7 +147,7 @@ void PhotonTally::tracePhoton(std::uint64_t index) {
             if (depth > 0) score(powerSlot + 1, w);
             return;
         }
-        glm::vec3 albedo = classification_.lookup(sampler_.scalar(hit)).color;
+        glm::vec3 albedo = opticsAt(sampler_, classification_, hit).color;
         if (sampler_.hasColor()) albedo *= sampler_.color(hit);
         w *= albedo;
         if (depth == 0) score(powerSlot, w);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/LabelOptics.h"
+
 namespace diaphane {
 
 bool clipRayToVolume(glm::dvec3 o, glm::dvec3 d, glm::ivec3 dims, double& t0, double& t1) {
@@ -36,7 +38,7 @@ float shadowTransmittance(const VolumeSampler& sampler, const Classification& cl
     for (double a = t0; a < t1 && tau < shared::kShadowMaxOpticalDepth; a += ds) {
         const double b = std::min(a + ds, t1);
         const glm::vec3 p(o + (0.5 * (a + b)) * d);
-        tau += double(classification.lookup(sampler.scalar(p)).sigmaT) * (b - a);
+        tau += double(opticsAt(sampler, classification, p).sigmaT) * (b - a);
     }
     return float(std::exp(-tau));
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/IntensityProjection.h"
+#include "core/LabelOptics.h"
 #include "core/PrimaryRayMarch.h"
 
 namespace diaphane {
@@ -22,7 +23,7 @@ SurfacePick pickAt(const PreparedScene& p, const Ray& ray, double t, glm::vec3 v
         pick.voxel[a] = std::clamp(int(std::floor(voxel[a] + 0.5f)), 0, dims[a] - 1);
     }
     pick.value = p.volume().scalar(pick.voxel.x, pick.voxel.y, pick.voxel.z);
-    pick.material = p.classification().lookup(p.sampler().scalar(voxel)).material;
+    pick.material = opticsAt(p.sampler(), p.classification(), voxel).material;
     return pick;
 }
 
@@ -46,7 +47,7 @@ SurfacePick pickSurface(const PreparedScene& p, const Ray& ray, const RenderSett
     const Classification& classification = p.classification();
     const VolumeSampler& sampler = p.sampler();
     marchPrimaryRay(p, ray, s, kJitter, [&](double a, double b, glm::vec3 voxel) {
-        const float sigmaT = classification.lookup(sampler.scalar(voxel)).sigmaT;
+        const float sigmaT = opticsAt(sampler, classification, voxel).sigmaT;
         if (sigmaT <= 0.0f) return true;
         T *= std::exp(-double(sigmaT) * (b - a));
         steps.push_back({0.5 * (a + b), voxel, 1.0 - T});

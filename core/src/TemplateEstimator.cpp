@@ -5,6 +5,7 @@
 
 #include "core/Chandrasekhar.h"
 #include "core/Hashing.h"
+#include "core/LabelOptics.h"
 #include "core/OrthonormalBasis.h"
 
 namespace diaphane {
@@ -54,12 +55,12 @@ TemplateEstimator::Lookup TemplateEstimator::lookup(glm::vec3 v) const {
     if (v.x < -0.5f || v.y < -0.5f || v.z < -0.5f || v.x > hi.x || v.y > hi.y || v.z > hi.z) {
         return {0.0f, -1, false};  // outside the volume: empty, not the clamped edge voxel
     }
-    const Optics o = classification_.lookup(sampler_.scalar(v));
+    const Optics o = opticsAt(sampler_, classification_, v);
     return {o.sigmaT, o.material, true};
 }
 
 glm::vec3 TemplateEstimator::albedoAt(glm::vec3 v) const {
-    glm::vec3 c = classification_.lookup(sampler_.scalar(v)).color;
+    glm::vec3 c = opticsAt(sampler_, classification_, v).color;
     if (sampler_.hasColor()) c *= sampler_.color(v);
     return c;
 }
@@ -182,8 +183,9 @@ bool TemplateEstimator::crossBoundary(glm::dvec3 voxel, const Material& here, co
     if (n1 > n2) {
         // Total internal reflection past the critical angle: mirror at the boundary.
         const glm::vec3 qv = glm::vec3(voxel + d);
-        glm::dvec3 g = worldFromVoxelLinear_ *
-                       (glm::dvec3(sampler_.gradient(qv)) / glm::dvec3(sampler_.spacing()));
+        glm::dvec3 g =
+            worldFromVoxelLinear_ * (glm::dvec3(shadingGradient(sampler_, classification_, qv)) /
+                                     glm::dvec3(sampler_.spacing()));
         const glm::dvec3 dw = worldFromVoxelLinear_ * d;
         const double gl = glm::length(g), dl = glm::length(dw);
         if (gl > 0.0 && dl > 0.0) {

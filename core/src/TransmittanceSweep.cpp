@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/LabelOptics.h"
 #include "core/Parallel.h"
 #include "core/ShadowRay.h"
 
@@ -64,7 +65,7 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
                             const double len = side ? lenDown : lenUp;
                             const glm::vec3 q(p + (side ? -1.0 : 1.0) *
                                                       ((k + 0.5) / halfSteps * len) * dv);
-                            const Optics o = classification.lookup(sampler.scalar(q));
+                            const Optics o = opticsAt(sampler, classification, q);
                             (side ? tauDown : tauUp) += double(o.sigmaT) * len / halfSteps;
                             if (o.sigmaT > 0.0f) {
                                 glm::vec3 albedo = o.color;
@@ -146,7 +147,7 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
                 glm::dvec3 albedo[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
                 double weight[3] = {0.0, 0.0, 0.0};
                 auto sampleInto = [&](int part, const glm::vec3& q) {
-                    const Optics o = classification.lookup(sampler.scalar(q));
+                    const Optics o = opticsAt(sampler, classification, q);
                     tau[part] += o.sigmaT;
                     if (source && o.sigmaT > 0.0f) {
                         glm::vec3 c3 = o.color;

@@ -7,7 +7,10 @@
 namespace diaphane {
 
 VolumeSampler::VolumeSampler(const Volume& volume)
-    : dims_(volume.dims()), maxIndex_(glm::vec3(volume.dims() - 1)), spacing_(volume.spacing()) {
+    : dims_(volume.dims()),
+      maxIndex_(glm::vec3(volume.dims() - 1)),
+      spacing_(volume.spacing()),
+      labelMap_(volume.labelMap) {
     invTwoSpacing_ = glm::vec3(0.5 / spacing_);
     const std::size_t n = volume.voxelCount();
     scalars_.resize(n);

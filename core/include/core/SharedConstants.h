@@ -17,6 +17,9 @@
     /* Phong; in between the two blend, so homogeneous interiors do not shade by noise. */        \
     FLOAT(kGradientLow, 2.0f)                                                                     \
     FLOAT(kGradientHigh, 20.0f)                                                                   \
+    /* Label maps: the indicator gradient (per mm) times this times the largest spacing is the */ \
+    /* gradient Phong weighs, so a sharp label edge (0 to 1 over two voxels) shades in full.   */ \
+    FLOAT(kLabelGradientScale, 80.0f)                                                             \
     /* Entries of the classification lookup table. */                                            \
     INT(kTableSize, 4096)                                                                         \
     /* A shadow ray stops once its optical depth passes this (transmittance e^-20). */            \

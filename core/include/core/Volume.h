@@ -94,6 +94,9 @@ public:
 
     /// Free-form description (file name, phantom name) shown to the user.
     std::string description;
+    /// The voxels are label numbers (a segmentation), not measurements: the renderers classify
+    /// them by per-label indicators (core/LabelOptics.h), never by interpolating the numbers.
+    bool labelMap = false;
 
 private:
     glm::ivec3 dims_{0};

@@ -1,7 +1,8 @@
 #pragma once
 // The renderers' fast view of a volume: scalars as float and, for colour data, linear RGB, with
 // inline trilinear sampling at continuous voxel coordinates (voxel centres at integers, clamped
-// at the edges). Built once per volume; Volume itself stays in its storage type.
+// at the edges). Built once per volume; Volume itself stays in its storage type. Label maps are
+// sampled through core/LabelOptics.h, which reads the same corners.
 
 #include <glm/glm.hpp>
 #include <vector>
@@ -18,6 +19,8 @@ public:
     glm::ivec3 dims() const { return dims_; }
     bool hasColor() const { return !color_.empty(); }
     glm::dvec3 spacing() const { return spacing_; }
+    /// The volume is a label map (Volume::labelMap).
+    bool isLabelMap() const { return labelMap_; }
 
     float scalar(glm::vec3 v) const {
         Weights w = weights(v);
@@ -49,8 +52,9 @@ public:
     float voxelScalar(int i, int j, int k) const {
         return scalars_[(std::size_t(k) * dims_.y + j) * dims_.x + i];
     }
+    float scalarAtIndex(std::size_t index) const { return scalars_[index]; }
 
-private:
+    /// The 8 voxels around a continuous voxel coordinate and their trilinear weights.
     struct Weights {
         std::size_t idx[8];
         float w[8];
@@ -82,12 +86,14 @@ private:
         return r;
     }
 
+private:
     glm::ivec3 dims_{0};
     glm::vec3 maxIndex_{0.0f};
     glm::dvec3 spacing_{1.0};
     glm::vec3 invTwoSpacing_{0.5f};
     std::vector<float> scalars_;
     std::vector<glm::vec3> color_;
+    bool labelMap_ = false;
 };
 
 }  // namespace diaphane

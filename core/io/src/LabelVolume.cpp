@@ -103,6 +103,7 @@ std::shared_ptr<Volume> alignLabels(const Volume& labels, const LoadedVolume& vo
     out->setOrigin(v.origin());
     out->setDirection(v.direction());
     out->description = fileNameOf(subject);
+    out->labelMap = true;
     const glm::ivec3 d = v.dims(), f = glm::max(m.downsample, glm::ivec3(1));
     const glm::ivec3 begin = m.roi.empty() ? glm::ivec3(0) : m.roi.begin;
     const glm::ivec3 end = m.roi.empty() ? srcDims : m.roi.end;

@@ -62,6 +62,11 @@ BuiltScene buildLabelScene(std::shared_ptr<const Volume> labels, const LabelTabl
     BuiltScene out;
     const std::vector<int> present = presentLabels(*labels);
     const LabelTable names = table.empty() ? LabelTable::numbered(present) : table;
+    if (!labels->labelMap) {  // classify it by label (a copy that shares the voxels)
+        auto flagged = std::make_shared<Volume>(*labels);
+        flagged->labelMap = true;
+        labels = std::move(flagged);
+    }
     out.scene.volume = std::move(labels);
     out.scene.materials = names.materials(present);
     frameAndLight(out.scene);
