@@ -15,6 +15,7 @@ set(DIAPHANE_SHADER_FILES
     fluence.glsl
     frame.glsl
     fullscreen.vert
+    label.glsl
     light_volume.glsl
     lights.glsl
     phong.glsl

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/Check.h"
+#include "core/SharedConstants.h"
 
 namespace diaphane::render {
 namespace {
@@ -52,7 +53,11 @@ GpuVolume::GpuVolume(const Volume& volume, int blockSize) {
     block_.worldFromVoxelGradient = glm::mat4(glm::mat3(worldFromVoxelLinear * inverseSpacing));
     block_.dims = glm::ivec4(dims, volume.isColor() ? 1 : 0);
     block_.blockDims = glm::ivec4((dims + blockSize - 1) / blockSize, blockSize);
-    block_.invTwoSpacing = glm::vec4(glm::vec3(0.5 / spacing), 0.0f);
+    // w: for a label map the scale of its indicator gradient (core/LabelOptics.h), 0 otherwise.
+    const double maxSpacing = std::max({spacing.x, spacing.y, spacing.z});
+    block_.invTwoSpacing =
+        glm::vec4(glm::vec3(0.5 / spacing),
+                  volume.labelMap ? shared::kLabelGradientScale * float(maxSpacing) : 0.0f);
 
     uploadScalars(volume);
     if (volume.isColor()) uploadColors(volume);

@@ -6,6 +6,7 @@
 // collided grid (GpuFluence) divided by its alpha, 0 where no cell near holds medium.
 #include "classification.glsl"
 #include "constants.glsl"
+#include "label.glsl"
 #include "lights.glsl"
 #include "ray_box.glsl"
 #include "volume.glsl"
@@ -37,7 +38,7 @@ float fluenceTransmittance(vec3 voxel, vec3 world, int light) {
     float tau = 0.0;
     for (int k = 0; k < steps; ++k) {
         spend(1);
-        tau += lookup(scalar(voxel + ((float(k) + 0.5) / float(steps) * len) * dv)).sigmaT;
+        tau += opticsAt(voxel + ((float(k) + 0.5) / float(steps) * len) * dv).sigmaT;
     }
     tau *= len / float(steps);
     const float beyond = len < cell ? 1.0 : fluenceGridTransmittance(voxel + len * dv, light);

@@ -2,10 +2,10 @@
 // is weak (kGradientLow..kGradientHigh, scalar units per mm) so homogeneous interiors do not
 // shade by noise. The normal faces the eye.
 #include "constants.glsl"
-#include "volume.glsl"
+#include "label.glsl"
 
 float phong(vec3 voxel, vec3 toLight, vec3 toEye) {
-    const vec3 g = mat3(uWorldFromVoxelGradient) * gradient(voxel);
+    const vec3 g = mat3(uWorldFromVoxelGradient) * shadingGradient(voxel);
     const float mag = length(g);
     const float w = smoothstep(kGradientLow, kGradientHigh, mag);
     if (w <= 0.0) return 1.0;

@@ -8,6 +8,7 @@
 #include "compositing.glsl"
 #include "cut.glsl"
 #include "empty_space.glsl"
+#include "label.glsl"
 #include "primary_ray.glsl"
 #include "random.glsl"
 #include "ray_box.glsl"
@@ -63,7 +64,7 @@ bool castRay(Ray ray, float jitter, inout RayState s) {
             ++s.n;
             continue;
         }
-        const Optics optics = lookup(scalar(p));
+        const Optics optics = opticsAt(p);
         countSample();
         if (optics.sigmaT > 0.0) {
             const vec3 world = ray.origin + tm * ray.direction;

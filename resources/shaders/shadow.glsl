@@ -2,6 +2,7 @@
 // midpoint rule over steps of dsMm, stopping at the light (point lights) or once the light is
 // gone (optical depth past kShadowMaxOpticalDepth).
 #include "classification.glsl"
+#include "label.glsl"
 #include "lights.glsl"
 #include "ray_box.glsl"
 #include "volume.glsl"
@@ -19,7 +20,7 @@ float transmittanceToLight(vec3 world, int light, float dsMm) {
         if (!(a < t1 && tau < kShadowMaxOpticalDepth)) break;
         const float b = min(a + dsMm, t1);
         spend(1);
-        tau += lookup(scalar(o + (0.5 * (a + b)) * d)).sigmaT * (b - a);
+        tau += opticsAt(o + (0.5 * (a + b)) * d).sigmaT * (b - a);
     }
     return exp(-tau);
 }

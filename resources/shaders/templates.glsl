@@ -7,6 +7,7 @@
 // gain of the sample's albedo.
 #include "chandrasekhar.glsl"
 #include "classification.glsl"
+#include "label.glsl"
 #include "lights.glsl"
 #include "stats.glsl"
 #include "template_data.glsl"
@@ -55,18 +56,18 @@ Lookup lookup(vec3 v) {
     if (any(lessThan(v, vec3(-0.5))) || any(greaterThan(v, vec3(uDims.xyz) - 0.5))) {
         return Lookup(0.0, -1);
     }
-    const Optics o = lookup(scalar(v));
+    const Optics o = opticsAt(v);
     return Lookup(o.sigmaT, o.material);
 }
 
-vec3 albedoAt(vec3 v) { return lookup(scalar(v)).color * color(v); }
+vec3 albedoAt(vec3 v) { return opticsAt(v).color * color(v); }
 
 // Moves a photon that lies in material `there` (METHOD.md §5); d in voxel units.
 void crossBoundary(vec3 voxel, int here, int there, inout vec3 d, inout float lengthMm,
                    inout float energy) {
     const float n1 = uMaterials[here].refractiveIndex, n2 = uMaterials[there].refractiveIndex;
     if (n1 > n2) {
-        vec3 g = mat3(uWorldFromVoxelGradient) * gradient(voxel + d);
+        vec3 g = mat3(uWorldFromVoxelGradient) * shadingGradient(voxel + d);
         const vec3 dw = mat3(uWorldFromVoxel) * d;
         const float gl = length(g), dl = length(dw);
         if (gl > 0.0 && dl > 0.0) {

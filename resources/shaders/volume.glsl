@@ -9,7 +9,7 @@ layout(std140, binding = 1) uniform VolumeBlock {
     ivec4 uDims;                    // xyz: voxels, w: 1 for colour data
     ivec4 uBlockDims;               // xyz: empty-space blocks, w: block size in voxels
     vec4 uScalarDecode;             // scalar = texel * x + y
-    vec4 uInvTwoSpacing;            // xyz: 1 / (2 spacing), 1/mm
+    vec4 uInvTwoSpacing;            // xyz: 1 / (2 spacing), 1/mm; w: label map (label.glsl)
 };
 layout(binding = 0) uniform sampler3D uVolumeScalar;
 layout(binding = 1) uniform sampler3D uVolumeColor;  // sRGB texture: filtered in linear RGB

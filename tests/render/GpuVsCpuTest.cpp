@@ -1,6 +1,7 @@
 // The GPU ray caster against the CPU reference, image for image: every method on every phantom,
-// scalar and colour, at 64x64 on 48-voxel phantoms (llvmpipe is slow). Templates also with the
-// paper's 32-bit packed photons and with the template options switched away from defaults.
+// scalar and colour, and a label map, at 64x64 on 48-voxel phantoms (llvmpipe is slow). Templates
+// also with the paper's 32-bit packed photons and with the template options switched away from
+// defaults.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "core/CutMask.h"
 #include "core/Phantoms.h"
 #include "render/GpuRayCaster.h"
+#include "support/LabelScenes.h"
 
 namespace diaphane {
 namespace {
@@ -75,6 +77,34 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, GpuMatchesCpu,
                                             ::testing::Values(Method::Unlit, Method::Phong,
                                                               Method::Shadow, Method::Templates)),
                          caseName);
+
+// Label maps: per-label indicator classification and indicator-gradient shading (label.glsl
+// against core/LabelOptics.h) on the label phantom, whose translucent cube shows the sphere and
+// the shell where label 1 touches label 3.
+class GpuLabelsMatchCpu : public test::GlTest, public ::testing::WithParamInterface<Method> {};
+
+TEST_P(GpuLabelsMatchCpu, WithinTolerance) {
+    const Method method = GetParam();
+    const Scene scene = test::labelPhantom(kPhantomSize, 14.0, 0.08f);
+    RenderSettings settings;
+    settings.method = method;
+    const test::PreparingCaster cpu(scene);
+    const Image expected = cpu.render(scene.camera, kImageSize, kImageSize, settings);
+    test::PreparingGpu gpu(scene);
+    const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
+    const bool templates = method == Method::Templates;
+    test::expectImagesClose("gpu-labels-" + std::string(methodName(method)), actual, expected,
+                            templates ? kTemplatesScalarRmse : kScalarRmse,
+                            templates ? kTemplatesMax : kScalarMax,
+                            templates ? kTemplatesOutliers : 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(LabelPhantom, GpuLabelsMatchCpu,
+                         ::testing::Values(Method::Unlit, Method::Phong, Method::Shadow,
+                                           Method::Templates),
+                         [](const ::testing::TestParamInfo<Method>& info) {
+                             return std::string(methodName(info.param));
+                         });
 
 // Methods mip and minip, and the scissors' cut with them and with compositing methods: the head
 // seen from the front with the image's left third cut away (the cut changes the image: the
