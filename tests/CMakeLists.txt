@@ -124,6 +124,7 @@ if(TARGET diaphane_io)
         io/DicomWriter.cpp
         io/ExampleExposureTest.cpp
         io/IoTestUtil.cpp
+        io/LabelDataTest.cpp
         io/LabelTableTest.cpp
         io/ResearchFormatTest.cpp
         io/SliceSpacingTest.cpp
