@@ -21,6 +21,7 @@ add_library(diaphane_core STATIC
     src/Image.cpp
     src/IntensityProjection.cpp
     src/ImageMetrics.cpp
+    src/LabelOptics.cpp
     src/Light.cpp
     src/LightVolume.cpp
     src/MajorantGrid.cpp
