@@ -6,23 +6,6 @@
 
 namespace diaphane {
 
-LabelMix labelMix(const VolumeSampler& s, glm::vec3 v) {
-    const VolumeSampler::Weights w = s.weights(v);
-    LabelMix m;
-    for (int n = 0; n < 8; ++n) {
-        const float l = s.scalarAtIndex(w.idx[n]);
-        int k = 0;
-        while (k < m.count && m.label[k] != l) ++k;
-        if (k == m.count) {
-            m.label[k] = l;
-            m.weight[k] = 0.0f;
-            ++m.count;
-        }
-        m.weight[k] += w.w[n];
-    }
-    return m;
-}
-
 float labelIndicator(const VolumeSampler& s, glm::vec3 v, float label) {
     const VolumeSampler::Weights w = s.weights(v);
     float r = 0.0f;
@@ -32,20 +15,33 @@ float labelIndicator(const VolumeSampler& s, glm::vec3 v, float label) {
     return r;
 }
 
-LabelChoice labelOptics(const Classification& c, const LabelMix& m) {
+LabelChoice labelOpticsAt(const VolumeSampler& s, const Classification& c, glm::vec3 v) {
+    const VolumeSampler::Weights w = s.weights(v);
+    float label[8];
+    Optics o[8];
     LabelChoice r;
+    // Σ_L I_L σ_L = Σ_n w_n σ(label_n): the corners' optics, interpolated.
+    for (int n = 0; n < 8; ++n) {
+        label[n] = s.scalarAtIndex(w.idx[n]);
+        o[n] = c.lookup(label[n]);
+        const float e = w.w[n] * o[n].sigmaT;
+        r.optics.sigmaT += e;
+        r.optics.color += e * o[n].color;
+    }
+    // The material: the label with the largest I_L σ_L, the first corner's on a tie.
     float best = -1.0f;
     glm::vec3 bestColor(0.0f);
-    for (int k = 0; k < m.count; ++k) {
-        const Optics o = c.lookup(m.label[k]);
-        const float e = m.weight[k] * o.sigmaT;
-        r.optics.sigmaT += e;
-        r.optics.color += e * o.color;
+    for (int n = 0; n < 8; ++n) {
+        float indicator = 0.0f;
+        for (int m = 0; m < 8; ++m) {
+            if (label[m] == label[n]) indicator += w.w[m];
+        }
+        const float e = indicator * o[n].sigmaT;
         if (e > best) {
             best = e;
-            r.label = m.label[k];
-            r.optics.material = o.material;
-            bestColor = o.color;
+            r.label = label[n];
+            r.optics.material = o[n].material;
+            bestColor = o[n].color;
         }
     }
     r.optics.color = r.optics.sigmaT > 0.0f ? r.optics.color * (1.0f / r.optics.sigmaT) : bestColor;
@@ -53,7 +49,7 @@ LabelChoice labelOptics(const Classification& c, const LabelMix& m) {
 }
 
 glm::vec3 labelShadingGradient(const VolumeSampler& s, const Classification& c, glm::vec3 v) {
-    const float label = labelOptics(c, labelMix(s, v)).label;
+    const float label = labelOpticsAt(s, c, v).label;
     const glm::dvec3 sp = s.spacing();
     const float scale = shared::kLabelGradientScale * float(std::max({sp.x, sp.y, sp.z}));
     glm::vec3 g(0.0f);

@@ -47,23 +47,28 @@ using Case = std::tuple<std::string, bool, Method>;
 
 class GpuMatchesCpu : public test::GlTest, public ::testing::WithParamInterface<Case> {};
 
-TEST_P(GpuMatchesCpu, WithinTolerance) {
-    const auto& [phantom, color, method] = GetParam();
-    const Scene scene = makePhantom(phantom, {color, kPhantomSize});
+// Renders the scene with the method on both and compares them with the tolerances of its data.
+void expectGpuMatchesCpu(const Scene& scene, Method method, const std::string& name) {
     RenderSettings settings;
     settings.method = method;
     const test::PreparingCaster cpu(scene);
     const Image expected = cpu.render(scene.camera, kImageSize, kImageSize, settings);
     test::PreparingGpu gpu(scene);
     const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
-    const std::string name =
-        "gpu-" + phantom + (color ? "-color-" : "-scalar-") + std::string(methodName(method));
+    const bool color = scene.volume->isColor();
     const bool templates = method == Method::Templates;
     const double rmseTolerance =
         color ? kColorRmse : (templates ? kTemplatesScalarRmse : kScalarRmse);
     const double maxTolerance = templates ? kTemplatesMax : (color ? kColorMax : kScalarMax);
     test::expectImagesClose(name, actual, expected, rmseTolerance, maxTolerance,
                             templates ? kTemplatesOutliers : 0.0);
+}
+
+TEST_P(GpuMatchesCpu, WithinTolerance) {
+    const auto& [phantom, color, method] = GetParam();
+    expectGpuMatchesCpu(
+        makePhantom(phantom, {color, kPhantomSize}), method,
+        "gpu-" + phantom + (color ? "-color-" : "-scalar-") + std::string(methodName(method)));
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& info) {
@@ -84,19 +89,8 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, GpuMatchesCpu,
 class GpuLabelsMatchCpu : public test::GlTest, public ::testing::WithParamInterface<Method> {};
 
 TEST_P(GpuLabelsMatchCpu, WithinTolerance) {
-    const Method method = GetParam();
-    const Scene scene = test::labelPhantom(kPhantomSize, 14.0, 0.08f);
-    RenderSettings settings;
-    settings.method = method;
-    const test::PreparingCaster cpu(scene);
-    const Image expected = cpu.render(scene.camera, kImageSize, kImageSize, settings);
-    test::PreparingGpu gpu(scene);
-    const Image actual = gpu.renderImage(scene.camera, kImageSize, kImageSize, settings);
-    const bool templates = method == Method::Templates;
-    test::expectImagesClose("gpu-labels-" + std::string(methodName(method)), actual, expected,
-                            templates ? kTemplatesScalarRmse : kScalarRmse,
-                            templates ? kTemplatesMax : kScalarMax,
-                            templates ? kTemplatesOutliers : 0.0);
+    expectGpuMatchesCpu(test::labelPhantom(kPhantomSize, 14.0, 0.08f), GetParam(),
+                        "gpu-labels-" + std::string(methodName(GetParam())));
 }
 
 INSTANTIATE_TEST_SUITE_P(LabelPhantom, GpuLabelsMatchCpu,

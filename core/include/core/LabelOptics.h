@@ -17,24 +17,16 @@
 
 namespace diaphane {
 
-/// The distinct labels of the 8 voxels around a sample and their interpolated indicators (in
-/// the order of VolumeSampler::Weights, so every renderer breaks ties alike).
-struct LabelMix {
-    int count = 0;
-    float label[8];
-    float weight[8];
-};
-LabelMix labelMix(const VolumeSampler& s, glm::vec3 v);
-
 /// The trilinear indicator of one label at a sample.
 float labelIndicator(const VolumeSampler& s, glm::vec3 v, float label);
 
-/// The blended optics of a mix and the label whose material it names.
+/// For a label map: the blended optics at a sample and the label whose material it names (the
+/// 8 voxels in the order of VolumeSampler::Weights, so every renderer breaks ties alike).
 struct LabelChoice {
     Optics optics;
     float label = 0.0f;
 };
-LabelChoice labelOptics(const Classification& c, const LabelMix& m);
+LabelChoice labelOpticsAt(const VolumeSampler& s, const Classification& c, glm::vec3 v);
 
 /// For a label map: the scaled gradient of the chosen label's indicator (below).
 glm::vec3 labelShadingGradient(const VolumeSampler& s, const Classification& c, glm::vec3 v);
@@ -43,7 +35,7 @@ glm::vec3 labelShadingGradient(const VolumeSampler& s, const Classification& c, 
 /// path stays inline in the renderers' loops; the label path is out of line.
 inline Optics opticsAt(const VolumeSampler& s, const Classification& c, glm::vec3 v) {
     if (!s.isLabelMap()) return c.lookup(s.scalar(v));
-    return labelOptics(c, labelMix(s, v)).optics;
+    return labelOpticsAt(s, c, v).optics;
 }
 
 /// The gradient shading reads, per mm along the voxel axes: the scalar gradient, or for a label
