@@ -37,10 +37,10 @@ std::string programLog(GLuint program) {
     return log;
 }
 
-GlShader compile(const std::string& file) {
+GlShader compile(const std::string& file, const std::string& defines) {
     const GLenum stage = shaderStageOf(file);
     if (stage == 0) throw GpuError(file + ": not a .vert, .frag or .comp shader stage");
-    const ExpandedShader src = expandShader(file);
+    const ExpandedShader src = expandShader(file, defines);
     GlShader shader(glCreateShader(stage));
     const char* text = src.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -63,9 +63,10 @@ GLenum shaderStageOf(std::string_view file) {
     return 0;
 }
 
-GlProgram GlProgram::fromFiles(const std::vector<std::string>& stageFiles) {
+GlProgram GlProgram::fromFiles(const std::vector<std::string>& stageFiles,
+                               const std::string& defines) {
     std::vector<GlShader> shaders;
-    for (const std::string& f : stageFiles) shaders.push_back(compile(f));
+    for (const std::string& f : stageFiles) shaders.push_back(compile(f, defines));
     GlProgram program(glCreateProgram(), stageFiles);
     for (const GlShader& s : shaders) glAttachShader(program.id(), s.id());
     glLinkProgram(program.id());

@@ -28,11 +28,13 @@ std::string GpuPrograms::raycastName(Method method) {
     return name;
 }
 
-const GlProgram& GpuPrograms::get(const std::string& name) {
-    if (auto it = programs_.find(name); it != programs_.end()) return it->second;
+const GlProgram& GpuPrograms::get(const std::string& name, const std::string& defines) {
+    const std::string key = name + "\n" + defines;
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
     for (const GpuProgramSpec& spec : specs()) {
         if (spec.name == name) {
-            return programs_.emplace(name, GlProgram::fromFiles(spec.stageFiles)).first->second;
+            return programs_.emplace(key, GlProgram::fromFiles(spec.stageFiles, defines))
+                .first->second;
         }
     }
     throw GpuError("no GPU program '" + name + "'");

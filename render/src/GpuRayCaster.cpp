@@ -420,7 +420,11 @@ void GpuRayCaster::render(const Camera& camera, int width, int height,
     const glm::ivec2 size(std::max(1, int(std::ceil(width * scale))),
                           std::max(1, int(std::ceil(height * scale))));
     const double stepScale = preview ? m.options.previewStepMultiplier : 1.0;
-    const GlProgram& program = m.programs.get(GpuPrograms::raycastName(settings.method));
+    // A label map has programs of its own (label.glsl): llvmpipe would run the label path, with
+    // its lanes masked, for every sample of scalar data too.
+    const bool labels = m.uploadedVolume && m.uploadedVolume->labelMap;
+    const GlProgram& program = m.programs.get(GpuPrograms::raycastName(settings.method),
+                                              labels ? GpuPrograms::kLabelMapDefines : "");
     Impl::Target& target = m.targetFor(quality, size);
 
     FrameBlock f;

@@ -91,10 +91,16 @@ std::string_view shaderFileText(std::string_view name) {
                    "' (is it listed in render/CMakeLists.txt?)");
 }
 
-ExpandedShader expandShader(std::string_view stageFile) {
+ExpandedShader expandShader(std::string_view stageFile, std::string_view defines) {
     ExpandedShader out;
     std::set<std::string> seen;
     expandInto(stageFile, out, seen, true);
+    if (!defines.empty()) {
+        // After the #version line; the #line that follows it keeps the numbering.
+        const std::size_t version = out.text.find("#version");
+        const std::size_t eol = version == std::string::npos ? 0 : out.text.find('\n', version) + 1;
+        out.text.insert(eol, std::string(defines));
+    }
     return out;
 }
 

@@ -144,11 +144,18 @@ class ShadersOnContext : public test::GlTest {};
 TEST_F(ShadersOnContext, EveryProgramCompilesAndLinks) {
     GlDebugLog log;
     for (const GpuProgramSpec& spec : GpuPrograms::specs()) {
-        try {
-            const GlProgram p = GlProgram::fromFiles(spec.stageFiles);
-            EXPECT_TRUE(p) << spec.name;
-        } catch (const GpuError& e) {
-            ADD_FAILURE() << spec.name << ": " << e.what();
+        // Ray-casting programs also in their label-map variant (label.glsl).
+        const bool raycast = spec.name.rfind("raycast_", 0) == 0;
+        for (const std::string defines :
+             {std::string(), std::string(GpuPrograms::kLabelMapDefines)}) {
+            if (!raycast && !defines.empty()) continue;
+            try {
+                const GlProgram p = GlProgram::fromFiles(spec.stageFiles, defines);
+                EXPECT_TRUE(p) << spec.name << (defines.empty() ? "" : " (label map)");
+            } catch (const GpuError& e) {
+                ADD_FAILURE() << spec.name << (defines.empty() ? "" : " (label map)") << ": "
+                              << e.what();
+            }
         }
     }
     EXPECT_EQ(log.errorCount(), 0) << log.errorText(0);

@@ -22,7 +22,9 @@ public:
 
     /// Compiles each stage file (includes expanded) and links them. Throws GpuError with the
     /// compiler's or linker's log and the files behind its source numbers.
-    static GlProgram fromFiles(const std::vector<std::string>& stageFiles);
+    /// `defines` (lines of `#define`) are put after each stage's #version line.
+    static GlProgram fromFiles(const std::vector<std::string>& stageFiles,
+                               const std::string& defines = {});
 
     /// Size in bytes of a uniform or storage block as the compiler laid it out (-1 when the
     /// program has no such block): tests compare it with the C++ mirror of the block.

@@ -26,7 +26,9 @@ public:
 
     /// The linked program, compiled now when it is not yet; throws GpuError for an unknown name
     /// or a shader that does not compile.
-    const GlProgram& get(const std::string& name);
+    const GlProgram& get(const std::string& name, const std::string& defines = {});
+    /// The defines of the programs that render a label map (label.glsl).
+    static constexpr const char* kLabelMapDefines = "#define DIAPHANE_LABEL_MAP 1\n";
     void clear() { programs_.clear(); }
 
 private:

@@ -22,7 +22,8 @@ std::vector<std::string> shaderFileNames();
 std::string_view shaderFileText(std::string_view name);
 /// The stage file with its includes expanded; throws GpuError for an unknown file, an include
 /// that is not on a line of its own, or an included file that has a #version line.
-ExpandedShader expandShader(std::string_view stageFile);
+/// `defines` (lines of `#define`) go right after the stage's #version line.
+ExpandedShader expandShader(std::string_view stageFile, std::string_view defines = {});
 /// "source 0 = raycast_phong.frag, 1 = phong.glsl, ..." to append to a compiler log.
 std::string describeSources(const ExpandedShader& shader);
 
