@@ -23,6 +23,7 @@ add_executable(core_tests
     core/ImageTest.cpp
     core/IntensityProjectionTest.cpp
     core/KeyLightTest.cpp
+    core/LabelRenderTest.cpp
     core/LightVolumeTest.cpp
     core/MaterialFromPointTest.cpp
     core/MeasurementsTest.cpp
@@ -123,6 +124,7 @@ if(TARGET diaphane_io)
         io/DicomWriter.cpp
         io/ExampleExposureTest.cpp
         io/IoTestUtil.cpp
+        io/LabelDataTest.cpp
         io/LabelTableTest.cpp
         io/ResearchFormatTest.cpp
         io/SliceSpacingTest.cpp

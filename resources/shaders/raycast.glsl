@@ -8,6 +8,7 @@
 #include "compositing.glsl"
 #include "cut.glsl"
 #include "empty_space.glsl"
+#include "label.glsl"
 #include "primary_ray.glsl"
 #include "random.glsl"
 #include "ray_box.glsl"
@@ -89,7 +90,7 @@ bool castRay(Ray ray, float jitter, inout RayState s) {
             ++s.n;
             continue;
         }
-        const Optics optics = lookup(scalar(p));
+        const Optics optics = opticsAt(p);
         countSample();
 #ifdef FLUENCE_PARTS
         // As CpuRayCaster::castRay for method fluence: an optically thick segment in parts,
