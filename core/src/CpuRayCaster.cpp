@@ -175,7 +175,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
                 const double pb = from + (to - from) * (k + 1) / parts;
                 const double pt = 0.5 * (pa + pb);
                 const glm::vec3 q(o + pt * d);
-                const Optics op = classification.lookup(sampler.scalar(q));
+                const Optics op = opticsAt(sampler, classification, q);
                 if (!(op.sigmaT > 0.0f)) continue;
                 const double x = double(op.sigmaT) * (pb - pa);
                 glm::vec3 c = op.color;

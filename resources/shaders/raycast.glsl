@@ -40,7 +40,7 @@ void compositeParts(Ray ray, vec3 o, vec3 d, float from, float to, int parts, in
         const float pb = from + (to - from) * float(k + 1) / float(parts);
         const float pt = 0.5 * (pa + pb);
         const vec3 q = o + pt * d;
-        const Optics op = lookup(scalar(q));
+        const Optics op = opticsAt(q);
         countSample();
         if (!(op.sigmaT > 0.0)) continue;
         const vec3 world = ray.origin + pt * ray.direction;
