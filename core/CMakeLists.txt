@@ -30,6 +30,7 @@ add_library(diaphane_core STATIC
     src/PreparedScene.cpp
     src/Phantoms.cpp
     src/PhotonTally.cpp
+    src/ModalityInference.cpp
     src/Presets.cpp
     src/Project.cpp
     src/ProjectJsonReader.cpp

@@ -124,6 +124,7 @@ if(TARGET diaphane_io)
         io/ExampleExposureTest.cpp
         io/IoTestUtil.cpp
         io/LabelTableTest.cpp
+        io/ModalityInferenceTest.cpp
         io/ResearchFormatTest.cpp
         io/SliceSpacingTest.cpp
         io/SliceStackTest.cpp

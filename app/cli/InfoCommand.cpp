@@ -4,7 +4,9 @@
 #include "Commands.h"
 #include "SceneSource.h"
 #include "core/Error.h"
+#include "core/ModalityInference.h"
 #include "io/LoadCancelled.h"
+#include "io/SceneBuilder.h"
 #include "io/VolumeLoader.h"
 
 namespace diaphane::cli {
@@ -38,6 +40,8 @@ void addMetadata(nlohmann::json& j, const io::LoadedVolume& lv) {
     const io::VolumeMetadata& m = lv.metadata;
     j["format"] = std::string(io::formatName(m.format));
     if (!m.modality.empty()) j["modality"] = m.modality;
+    if (!m.modalityInferredFrom.empty()) j["modalityInferredFrom"] = m.modalityInferredFrom;
+    j["preset"] = io::suitedPreset(lv);
     if (!m.units.empty()) j["units"] = m.units;
     if (!m.seriesDescription.empty()) j["seriesDescription"] = m.seriesDescription;
     if (!m.transferSyntax.empty()) j["transferSyntax"] = m.transferSyntax;
@@ -46,7 +50,8 @@ void addMetadata(nlohmann::json& j, const io::LoadedVolume& lv) {
     j["warnings"] = m.warnings;
 }
 
-void printVolume(const Volume& v, const io::VolumeMetadata* m, const char* indent) {
+void printVolume(const Volume& v, const io::LoadedVolume* lv, const char* indent) {
+    const io::VolumeMetadata* m = lv ? &lv->metadata : nullptr;
     const glm::ivec3 d = v.dims();
     const glm::dvec3 s = v.spacing(), o = v.origin();
     const glm::dmat3 dir = v.direction();
@@ -60,7 +65,13 @@ void printVolume(const Volume& v, const io::VolumeMetadata* m, const char* inden
     std::printf("%sdirection   i (%g, %g, %g)  j (%g, %g, %g)  k (%g, %g, %g)\n", indent, dir[0].x,
                 dir[0].y, dir[0].z, dir[1].x, dir[1].y, dir[1].z, dir[2].x, dir[2].y, dir[2].z);
     if (m) {
-        if (!m->modality.empty()) std::printf("%smodality    %s\n", indent, m->modality.c_str());
+        if (!m->modality.empty()) {
+            std::printf("%smodality    %s%s\n", indent, modalityTitle(m->modality).c_str(),
+                        m->modalityInferredFrom.empty()
+                            ? ""
+                            : (" (inferred from " + m->modalityInferredFrom + ")").c_str());
+        }
+        std::printf("%spreset      %s\n", indent, io::suitedPreset(*lv).c_str());
         if (!m->transferSyntax.empty()) {
             std::printf("%ssyntax      %s\n", indent, m->transferSyntax.c_str());
         }
@@ -108,7 +119,7 @@ int runInfo(const ArgList& argv) {
             std::printf("%s\n", jsonText(j).c_str());
         } else {
             std::printf("%s\n", lv.volume->description.c_str());
-            printVolume(*lv.volume, &lv.metadata, "");
+            printVolume(*lv.volume, &lv, "");
         }
         return 0;
     }
@@ -127,7 +138,7 @@ int runInfo(const ArgList& argv) {
             if (!json) {
                 std::printf("series %s: %s (%zu files)\n", s.id.c_str(), s.description.c_str(),
                             s.fileCount);
-                printVolume(*lv.volume, &lv.metadata, "  ");
+                printVolume(*lv.volume, &lv, "  ");
             }
         } catch (const io::LoadCancelled&) {
             throw;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/Error.h"
+#include "core/ModalityInference.h"
 #include "core/Phantoms.h"
 #include "core/Presets.h"
 #include "core/ProjectScene.h"
@@ -83,6 +84,11 @@ Scene loadScene(const Args& args) {
     }
     // Warnings only once the scene is complete, so a failure stays one line.
     printWarnings(loaded);
+    if (!loaded.metadata.modalityInferredFrom.empty()) {
+        std::fprintf(stderr, "diaphane-cli: modality %s (inferred from %s): preset %s\n",
+                     modalityTitle(loaded.metadata.modality).c_str(),
+                     loaded.metadata.modalityInferredFrom.c_str(), built.preset.c_str());
+    }
     return std::move(built.scene);
 }
 

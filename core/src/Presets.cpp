@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/Error.h"
+#include "core/ModalityInference.h"
 
 namespace diaphane {
 namespace {
@@ -51,21 +53,75 @@ double otsu(const Histogram& h) {
     return h.lower + double(split + 1) * h.binWidth();
 }
 
+// The scalar below which a fraction q of the voxels above `from` lie: percentiles of the
+// foreground, so that the share of background (air, outside the field of view) does not move
+// them.
+double foregroundPercentile(const Histogram& h, double from, double q) {
+    Histogram fg = h;
+    const double w = h.binWidth();
+    for (std::size_t b = 0; b < fg.counts.size(); ++b) {
+        if (h.lower + double(b + 1) * w <= from) fg.counts[b] = 0;
+    }
+    return percentile(fg, q);
+}
+
+// Presets placed on the histogram rather than at fixed values: MR signal has no units, so
+// tissue is found by its rank among the foreground voxels (above Otsu's threshold).
+std::vector<Material> histogramPresetMaterials(std::string_view preset, const Volume& volume) {
+    const Histogram h = volume.histogram(1024);
+    const double t = otsu(h);
+    const double w = h.binWidth();
+    auto at = [&](double q) { return std::max(foregroundPercentile(h, t, q), t + w); };
+    const double top = std::max(percentile(h, 0.999), t + 2 * w);
+    const glm::vec3 soft(0.85f, 0.55f, 0.50f), pale(0.95f, 0.9f, 0.82f), white(1.0f);
+    if (preset == "mr-brain") {
+        // T1 head: the brain (the middle of the foreground: grey and white matter) visible,
+        // the darker skin, muscle and CSF a faint veil, and the brightest voxels (scalp fat,
+        // marrow, vessels) left out so that they do not wrap the brain in a white shell.
+        const double low = at(0.35), high = std::max(at(0.93), low + 2 * w);
+        const double edge = 0.08 * (high - t);
+        // The ramp starts at the threshold, so the background below it stays empty.
+        return {makeMaterial("outer tissue", t + 0.5 * edge, low, edge, 0.002f, soft, 0.9f, 1.38f),
+                makeMaterial("brain", low, high, edge, 0.05f, pale, 0.9f, 1.40f)};
+    }
+    if (preset == "mr-body") {
+        // Body MR: organs and muscle (the middle of the foreground) faint, the brightest tenth
+        // (fat, fluid, contrast) denser.
+        const double mid = at(0.2), bright = std::max(at(0.9), mid + 2 * w);
+        const double edge = 0.05 * (bright - t);
+        return {makeMaterial("tissue", mid, bright, edge, 0.01f, soft, 0.9f, 1.38f),
+                makeMaterial("bright tissue", bright, std::max(top, bright + w), edge, 0.15f, pale,
+                             0.9f, 1.40f)};
+    }
+    if (preset == "pet") {
+        // PET: the body's low uptake as a faint haze, the hottest percent of the foreground
+        // (tumours, brain, bladder, heart) as glowing hot spots.
+        const double body = at(0.5), hot = std::max(at(0.99), body + 2 * w);
+        const double edge = 0.05 * (hot - t);
+        return {makeMaterial("body", body, hot, edge, 0.002f, glm::vec3(0.6f, 0.65f, 0.8f), 0.9f,
+                             1.38f),
+                makeMaterial("hot spots", hot, std::max(volume.valueRange().y, hot + w), edge, 0.6f,
+                             glm::vec3(1.0f, 0.6f, 0.15f), 0.9f, 1.38f)};
+    }
+    // Other scalar data: the foreground from Otsu's threshold to the top percentile.
+    const double edge = 0.1 * (top - t);
+    return {makeMaterial("foreground", t + 0.5 * edge, top + edge, edge, 0.1f, white, 0.9f, 1.4f)};
+}
+
 }  // namespace
 
 const std::vector<std::string>& presetNames() {
-    static const std::vector<std::string> names = {"ct-bone", "ct-skin", "ct-lung",
-                                                   "mr",      "color",   "scalar"};
+    static const std::vector<std::string> names = {"ct-bone", "ct-skin", "ct-lung", "mr-brain",
+                                                   "mr-body", "pet",     "color",   "scalar"};
     return names;
 }
 
-std::string choosePreset(const Volume& volume, std::string_view modality) {
+std::string choosePreset(const Volume& volume, std::string_view modality, bool brain) {
     if (volume.isColor()) return "color";
     if (modality == "CT") return "ct-bone";
-    if (modality == "MR") return "mr";
-    if (modality.empty() && volume.type() == ScalarType::Int16 && volume.valueRange().x <= -900.0) {
-        return "ct-bone";
-    }
+    if (modality == "MR") return brain ? "mr-brain" : "mr-body";
+    if (modality == "PT") return "pet";
+    if (modality.empty() && looksLikeHounsfield(volume)) return "ct-bone";
     return "scalar";
 }
 
@@ -84,7 +140,7 @@ std::string presetMismatch(std::string_view preset, const Volume& volume,
     if (preset.rfind("ct-", 0) == 0) {
         if (!modality.empty() && modality != "CT") {
             return "the " + name + " preset is in Hounsfield units, for CT, and this series is " +
-                   std::string(modality);
+                   modalityTitle(modality);
         }
         const glm::dvec2 range = volume.valueRange();
         if (modality.empty() && range.x > -500.0) {
@@ -95,6 +151,32 @@ std::string presetMismatch(std::string_view preset, const Volume& volume,
         }
     }
     return {};
+}
+
+bool boundsAbove(const Volume& volume, double threshold, glm::dvec3& lo, glm::dvec3& hi) {
+    if (volume.isColor() || volume.empty()) return false;
+    const glm::ivec3 d = volume.dims();
+    glm::ivec3 a(d), b(-1);
+    for (int k = 0; k < d.z; ++k)
+        for (int j = 0; j < d.y; ++j)
+            for (int i = 0; i < d.x; ++i) {
+                if (volume.scalar(i, j, k) > threshold) {
+                    a = glm::min(a, glm::ivec3(i, j, k));
+                    b = glm::max(b, glm::ivec3(i, j, k));
+                }
+            }
+    if (b.x < 0) return false;
+    lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 voxel((c & 1 ? b.x : a.x) + (c & 1 ? 0.5 : -0.5),
+                               (c & 2 ? b.y : a.y) + (c & 2 ? 0.5 : -0.5),
+                               (c & 4 ? b.z : a.z) + (c & 4 ? 0.5 : -0.5));
+        const glm::dvec3 w = volume.worldFromVoxel(voxel);
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    return true;
 }
 
 double otsuThreshold(const Volume& volume) { return otsu(volume.histogram(256)); }
@@ -124,18 +206,8 @@ std::vector<Material> presetMaterials(std::string_view preset, const Volume& vol
         // white so that the cryosection's own colours show.
         return {makeMaterial("tissue", 14, 255, 8, 0.3f, white, 0.9f, 1.40f)};
     }
-    if (preset == "mr" || preset == "scalar") {
-        const Histogram h = volume.histogram(512);
-        const double t = otsu(h);
-        const double top = std::max(percentile(h, 0.999), t + h.binWidth());
-        // The ramp starts at the threshold, so the background below it stays empty.
-        const double edge = 0.1 * (top - t);
-        const double lower = t + 0.5 * edge, upper = top + edge;
-        if (preset == "mr") {
-            return {makeMaterial("tissue", lower, upper, edge, 0.08f, glm::vec3(0.85f, 0.8f, 0.75f),
-                                 0.9f, 1.38f)};
-        }
-        return {makeMaterial("foreground", lower, upper, edge, 0.1f, white, 0.9f, 1.4f)};
+    if (preset == "mr-brain" || preset == "mr-body" || preset == "pet" || preset == "scalar") {
+        return histogramPresetMaterials(preset, volume);
     }
     throw Error("unknown preset '" + std::string(preset) + "'");
 }

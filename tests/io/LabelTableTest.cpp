@@ -59,7 +59,9 @@ TEST(Presets, ChooseByModalityAndData) {
     ct.setScalar(1, 0, 0, 1200.0f);
     EXPECT_EQ(choosePreset(ct, "CT"), "ct-bone");
     EXPECT_EQ(choosePreset(ct, ""), "ct-bone");  // HU-like without a modality
-    EXPECT_EQ(choosePreset(ct, "MR"), "mr");
+    EXPECT_EQ(choosePreset(ct, "MR"), "mr-body");
+    EXPECT_EQ(choosePreset(ct, "MR", true), "mr-brain");
+    EXPECT_EQ(choosePreset(ct, "PT"), "pet");
     Volume rgb(glm::ivec3(8), ScalarType::RGB8);
     EXPECT_EQ(choosePreset(rgb, ""), "color");
     Volume u8(glm::ivec3(8), ScalarType::UInt8);
@@ -77,7 +79,8 @@ TEST(Presets, ChooseByModalityAndData) {
     EXPECT_NE(presetMismatch("ct-lung", ct, "MR").find("this series is MR"), std::string::npos);
     EXPECT_NE(presetMismatch("ct-bone", u8, "").find("never reach air"), std::string::npos);
     EXPECT_EQ(presetMismatch("ct-bone", ct, ""), "") << "HU-like values without a modality";
-    EXPECT_EQ(presetMismatch("mr", ct, "CT"), "") << "histogram presets fit any scalar data";
+    EXPECT_EQ(presetMismatch("mr-brain", ct, "CT"), "") << "histogram presets fit any scalar data";
+    EXPECT_NE(presetMismatch("ct-skin", ct, "PT").find("this series is PET"), std::string::npos);
     EXPECT_EQ(presetMismatch("scalar", u8, ""), "");
     // CT bone is opaque, soft tissue faint.
     const auto bone = presetMaterials("ct-bone", ct);
@@ -99,10 +102,15 @@ TEST(Presets, HistogramPresetsSeparateForegroundFromBackground) {
     const double t = otsuThreshold(v);
     EXPECT_GT(t, 10.0);
     EXPECT_LE(t, 200.0);
-    const auto m = presetMaterials("mr", v);
-    ASSERT_EQ(m.size(), 1u);
-    EXPECT_LT(m[0].membership(10.0), 0.01f);
-    EXPECT_GT(m[0].membership(200.0), 0.5f);
+    for (const char* preset : {"mr-brain", "mr-body", "pet", "scalar"}) {
+        float background = 0, foreground = 0;
+        for (const Material& m : presetMaterials(preset, v)) {
+            background = std::max(background, m.membership(10.0));
+            foreground = std::max(foreground, m.membership(200.0));
+        }
+        EXPECT_LT(background, 0.01f) << preset;
+        EXPECT_GT(foreground, 0.5f) << preset;
+    }
 }
 
 }  // namespace

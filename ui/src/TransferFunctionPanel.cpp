@@ -23,7 +23,9 @@ QString presetTitle(const std::string& name) {
     if (name == "ct-bone") return QObject::tr("CT: bone, soft tissue, fat");
     if (name == "ct-skin") return QObject::tr("CT: skin and bone");
     if (name == "ct-lung") return QObject::tr("CT: lungs and airways");
-    if (name == "mr") return QObject::tr("MR: tissue");
+    if (name == "mr-brain") return QObject::tr("MR: brain");
+    if (name == "mr-body") return QObject::tr("MR: body");
+    if (name == "pet") return QObject::tr("PET: hot spots");
     if (name == "color") return QObject::tr("Colour: all tissue");
     if (name == "scalar") return QObject::tr("Other scalar: foreground");
     return QString::fromStdString(name);
@@ -91,6 +93,8 @@ TransferFunctionPanel::TransferFunctionPanel(TransferFunctionEditorModel* model,
             &TransferFunctionPanel::materialActivated);
     connect(model_->document(), &SceneDocument::sceneReplaced, this,
             &TransferFunctionPanel::refresh);
+    connect(model_->document(), &SceneDocument::modalityChanged, this,
+            &TransferFunctionPanel::refresh);
     refresh();
 }
 
@@ -133,8 +137,8 @@ void TransferFunctionPanel::refresh() {
         }
     }
     if (doc->hasVolume()) {
-        const std::string chosen =
-            choosePreset(*doc->scene().volume, doc->info().modality.toStdString());
+        const std::string chosen = choosePreset(
+            *doc->scene().volume, doc->info().modality.toStdString(), doc->info().headScan);
         presets_->setCurrentIndex(presets_->findData(QString::fromStdString(chosen)));
     }
 }

@@ -13,12 +13,14 @@
 namespace diaphane {
 
 /// "ct-bone" (bone opaque, soft tissue faint), "ct-skin" (the skin surface and bone),
-/// "ct-lung" (lungs and airways), "mr", "color", "scalar".
+/// "ct-lung" (lungs and airways), "mr-brain", "mr-body", "pet" (hot spots), "color",
+/// "scalar".
 const std::vector<std::string>& presetNames();
 
-/// The preset that suits a volume: colour data -> color; modality CT, or int16 data that
-/// reaches air (-1000 HU) without a modality -> ct-bone; MR -> mr; anything else -> scalar.
-std::string choosePreset(const Volume& volume, std::string_view modality);
+/// The preset that suits a volume: colour data -> color; modality CT, or values in Hounsfield
+/// units without a modality (looksLikeHounsfield) -> ct-bone; MR -> mr-brain when `brain`
+/// (the data is a head: isHeadScan), else mr-body; PT -> pet; anything else -> scalar.
+std::string choosePreset(const Volume& volume, std::string_view modality, bool brain = false);
 
 /// Why a preset does not fit a volume, or empty when it does: the colour preset needs colour
 /// data and every other preset scalar data; the CT presets are in Hounsfield units, so they need
@@ -26,10 +28,15 @@ std::string choosePreset(const Volume& volume, std::string_view modality);
 std::string presetMismatch(std::string_view preset, const Volume& volume,
                            std::string_view modality);
 
-/// The materials of a preset for this volume. CT presets are in HU; mr and scalar place their
-/// thresholds from the volume's histogram (Otsu's foreground threshold and percentiles).
+/// The materials of a preset for this volume. CT presets are in HU; the MR, PET and scalar
+/// presets place their thresholds from the volume's histogram (Otsu's foreground threshold and
+/// percentiles of the voxels above it), since their values have no fixed scale.
 /// Throws diaphane::Error for an unknown preset name.
 std::vector<Material> presetMaterials(std::string_view preset, const Volume& volume);
+
+/// The world box (mm, LPS; voxel centres, widened by half a voxel) of the voxels whose scalar is
+/// above `threshold` (a CT's body: above -400 HU). False when none is.
+bool boundsAbove(const Volume& volume, double threshold, glm::dvec3& lo, glm::dvec3& hi);
 
 /// Otsu's threshold of the volume's scalars (the value that best splits them into two
 /// classes), in scalar units.

@@ -28,6 +28,7 @@ struct Header {
     double srow[3][4] = {};
     int xyztUnits = 0;
     std::string description;
+    std::string intentName;
 };
 
 template <typename T>
@@ -61,6 +62,7 @@ Header parseHeader(const std::uint8_t* h, std::size_t size, const std::string& s
         r.xyztUnits = h[123];
         r.description.assign(reinterpret_cast<const char*>(h + 148), 80);
         if (!r.analyze) {
+            r.intentName.assign(reinterpret_cast<const char*>(h + 328), 16);
             r.qformCode = get<std::int16_t>(h, 252, r.swap);
             r.sformCode = get<std::int16_t>(h, 254, r.swap);
             for (int i = 0; i < 3; ++i)
@@ -88,6 +90,7 @@ Header parseHeader(const std::uint8_t* h, std::size_t size, const std::string& s
         r.sclSlope = get<double>(h, 176, r.swap);
         r.sclInter = get<double>(h, 184, r.swap);
         r.description.assign(reinterpret_cast<const char*>(h + 240), 80);
+        r.intentName.assign(reinterpret_cast<const char*>(h + 508), 16);
         r.qformCode = get<std::int32_t>(h, 344, r.swap);
         r.sformCode = get<std::int32_t>(h, 348, r.swap);
         for (int i = 0; i < 3; ++i) r.quatern[i] = get<double>(h, 352 + 8 * std::size_t(i), r.swap);
@@ -101,6 +104,7 @@ Header parseHeader(const std::uint8_t* h, std::size_t size, const std::string& s
         throw Error(subject, "not a NIfTI file (header size is neither 348 nor 540)");
     }
     r.description = r.description.substr(0, r.description.find('\0'));
+    r.intentName = r.intentName.substr(0, r.intentName.find('\0'));
     return r;
 }
 
@@ -292,6 +296,7 @@ LoadedVolume loadNifti(const std::string& path, LoadContext& context) {
     meta.orientationAssumed = hdr.sformCode <= 0 && hdr.qformCode <= 0;
     meta.fileCount = hdr.pair ? 2 : 1;
     meta.seriesDescription = hdr.description;
+    if (!hdr.intentName.empty()) meta.headerHints.push_back(hdr.intentName);
     checkPayloadSize(payload, path);
     auto source = openData(layout, payload, path);
     return assemblePayload(payload, grid, *source, meta, context, path);

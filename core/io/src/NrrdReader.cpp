@@ -136,6 +136,7 @@ LoadedVolume loadNrrd(const std::string& path, LoadContext& context) {
     // Header lines up to the first empty line (attached data follows) or the end.
     std::map<std::string, std::string> fields;
     std::vector<std::string> listedFiles;
+    std::vector<std::string> keyValues;
     bool inList = false;
     std::size_t pos = text.find('\n');
     if (pos == std::string::npos) throw Error(path, "NRRD header has no fields");
@@ -160,7 +161,10 @@ LoadedVolume loadNrrd(const std::string& path, LoadContext& context) {
             continue;
         }
         if (line[0] == '#') continue;
-        if (line.find(":=") != std::string::npos) continue;  // key/value pairs: informational
+        if (line.find(":=") != std::string::npos) {  // key/value pairs: hints of what the data is
+            if (keyValues.size() < 64) keyValues.push_back(line.substr(0, 200));
+            continue;
+        }
         const std::size_t colon = line.find(": ");
         if (colon == std::string::npos) {
             throw Error(path, "malformed NRRD header line '" + line.substr(0, 80) + "'");
@@ -383,6 +387,8 @@ LoadedVolume loadNrrd(const std::string& path, LoadContext& context) {
     meta.warnings = warnings;
     meta.orientationAssumed = directions.empty();
     if (const auto* c = field("content")) meta.seriesDescription = c->substr(0, 200);
+    meta.headerHints = keyValues;
+    if (const auto* u = field("units")) meta.headerHints.push_back(u->substr(0, 200));
     checkPayloadSize(payload, path);
     auto source = openData(layout, payload, path);
     return assemblePayload(payload, grid, *source, meta, context, path);

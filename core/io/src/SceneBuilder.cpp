@@ -35,9 +35,25 @@ RenderSettings defaultRenderSettings() {
     return s;
 }
 
+ModalityHints modalityHints(const LoadedVolume& loaded) {
+    ModalityHints hints;
+    hints.units = loaded.metadata.units;
+    hints.text = loaded.metadata.headerHints;
+    hints.text.push_back(loaded.metadata.seriesDescription);
+    hints.text.push_back(loaded.metadata.studyDescription);
+    hints.text.push_back(loaded.volume->description);
+    return hints;
+}
+
+std::string suitedPreset(const LoadedVolume& loaded) {
+    const bool head =
+        loaded.metadata.modality == "MR" && isHeadScan(*loaded.volume, modalityHints(loaded));
+    return choosePreset(*loaded.volume, loaded.metadata.modality, head);
+}
+
 BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset) {
     BuiltScene out;
-    out.preset = preset.empty() ? choosePreset(*loaded.volume, loaded.metadata.modality) : preset;
+    out.preset = preset.empty() ? suitedPreset(loaded) : preset;
     const auto& names = presetNames();
     if (std::find(names.begin(), names.end(), out.preset) == names.end()) {
         std::string list;

@@ -15,7 +15,9 @@
 #include "Readers.h"
 #include "Utf8Text.h"
 #include "core/Error.h"
+#include "core/ModalityInference.h"
 #include "io/LoadCancelled.h"
+#include "io/SceneBuilder.h"
 
 namespace diaphane::io {
 namespace {
@@ -133,6 +135,7 @@ void makeUtf8(VolumeMetadata& m) {
                            &m.seriesDescription, &m.seriesUid, &m.transferSyntax, &m.units})
         makeUtf8(*s);
     for (std::string& w : m.warnings) makeUtf8(w);
+    for (std::string& h : m.headerHints) makeUtf8(h);
 }
 
 // The id stays as it is: it is what LoadRequest::seriesId must give back.
@@ -145,6 +148,17 @@ void makeUtf8(SeriesInfo& s) {
 
 std::string subjectOf(const LoadRequest& r) {
     return r.path.empty() && !r.files.empty() ? r.files.front() : r.path;
+}
+
+// Formats without a modality get the one their hints (the file name among them) and values
+// point to, said as inferred.
+void inferMissingModality(LoadedVolume& v, const LoadRequest& r) {
+    if (!v.volume) return;
+    v.metadata.headerHints.push_back(utf8OrLatin1(fs::path(subjectOf(r)).filename().string()));
+    if (!v.metadata.modality.empty()) return;
+    const InferredModality m = inferModality(*v.volume, modalityHints(v));
+    v.metadata.modality = m.modality;
+    v.metadata.modalityInferredFrom = m.reason;
 }
 
 }  // namespace
@@ -229,6 +243,7 @@ LoadedVolume loadVolumeWith(const LoadRequest& request, SampleFilter filter) {
     progress.done();
     makeUtf8(out.metadata);
     makeUtf8(out.volume->description);
+    inferMissingModality(out, r);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ModalityInference.h"
 #include "core/RenderSettings.h"
 #include "core/Scene.h"
 #include "io/LabelTable.h"
@@ -23,6 +24,14 @@ struct BuiltScene {
     /// The preset applied (empty for label scenes).
     std::string preset;
 };
+
+/// What the loaded data says about itself for the modality inference and the choice between
+/// the MR brain and body presets: units, header hints (the file name among them), descriptions.
+ModalityHints modalityHints(const LoadedVolume& loaded);
+
+/// The preset that suits the loaded data (core choosePreset with its modality, the MR brain
+/// preset for a head).
+std::string suitedPreset(const LoadedVolume& loaded);
 
 /// The scene of a loaded volume with the preset `preset`, or the one that suits it when empty.
 /// Throws diaphane::Error for an unknown preset name.

@@ -14,7 +14,15 @@ namespace diaphane::io {
 
 struct VolumeMetadata {
     VolumeFormat format = VolumeFormat::Auto;
-    std::string modality;  ///< DICOM modality ("CT", "MR"); "" when the format does not say
+    /// DICOM modality ("CT", "MR", "PT"); for formats that do not say (NIfTI, NRRD, raw), the
+    /// one inferred (core/ModalityInference.h), with modalityInferredFrom saying from what.
+    std::string modality;
+    /// Why the modality is what it is when the file did not say ("the value range"); empty
+    /// when the file gave it.
+    std::string modalityInferredFrom;
+    /// Header text that hints at what the data is, for the inference: NRRD key/value pairs,
+    /// the NIfTI intent name, MetaImage fields.
+    std::vector<std::string> headerHints;
     std::string patientName;
     std::string patientId;
     std::string studyDescription;
