@@ -13,6 +13,7 @@
 #include "ProjectSlices.h"
 #include "core/AtomicFile.h"
 #include "core/Error.h"
+#include "core/ModalityInference.h"
 #include "core/Phantoms.h"
 #include "core/ProjectDataMissing.h"
 
@@ -93,6 +94,7 @@ Json dataJson(const ProjectDataSource& d, const fs::path& folder) {
     j["resampleIrregularSpacing"] = d.resampleIrregularSpacing;
     j["correctGantryTilt"] = d.correctGantryTilt;
     if (!d.labelsPath.empty()) j["labels"] = pathJson(d.labelsPath, folder);
+    if (!d.modality.empty()) j["modality"] = d.modality;
     if (!d.pacs.empty()) {
         j["pacs"] = Json{{"server", d.pacs.server},
                          {"studyInstanceUid", d.pacs.studyUid},
@@ -140,12 +142,13 @@ bool usesSliceViews(const Project& p) {
 // The lowest version that holds the project, so that one using no newer feature stays readable
 // by an older Diaphane: 2 for data retrieved from a PACS or turned axes, 3 for the slice views,
 // measurements and the scissors' cut, and for a tone mapping other than a fixed exposure with the
-// clip curve (what versions 1 and 2 meant).
+// clip curve (what versions 1 and 2 meant), 4 for a modality the user chose.
 bool usesToneCurveOrAutoExposure(const ToneMapping& t) {
     return t.autoExposure || t.curve != ToneCurve::Clip;
 }
 
 int formatVersionOf(const Project& p) {
+    if (!p.data.modality.empty()) return 4;
     if (usesSliceViews(p) || usesToneCurveOrAutoExposure(p.toneMapping)) return 3;
     return p.data.pacs.empty() && p.data.axes.isIdentity() ? 1 : 2;
 }
@@ -350,6 +353,15 @@ ProjectDataSource readData(ProjectJsonReader r, const fs::path& folder) {
         ProjectJsonReader labels = r.object("labels");
         d.labelsPath = resolvePath(labels, folder);
         labels.finish();
+    }
+    if (r.has("modality")) {
+        // Version 4: the modality the user chose for data that does not say.
+        d.modality = r.string("modality", "");
+        const auto& codes = modalityCodes();
+        if (std::find(codes.begin(), codes.end(), d.modality) == codes.end()) {
+            r.fail("modality",
+                   "unknown modality '" + d.modality + "' (expected CT, MR, PT, XC or OT)");
+        }
     }
     if (r.has("pacs")) {
         // Version 2: the PACS series the data was retrieved from.

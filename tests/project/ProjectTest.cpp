@@ -165,6 +165,32 @@ TEST(ProjectRoundTrip, DoublesAndFloatsKeepEveryBit) {
     }
 }
 
+// A modality the user chose for data without one is saved (version 4) and checked on reading;
+// data with the inferred modality writes no key.
+TEST(ProjectRoundTrip, ChosenModality) {
+    const std::string file = "/tmp/modality.diaphane";
+    Project p;
+    p.data.kind = ProjectDataSource::Kind::Path;
+    p.data.path = "/tmp/brain.nii.gz";
+    p.toneMapping.autoExposure = false;
+    p.toneMapping.curve = ToneCurve::Clip;
+    EXPECT_EQ(projectToJson(p, file).find("modality"), std::string::npos);
+    p.data.modality = "MR";
+    const std::string text = projectToJson(p, file);
+    EXPECT_NE(text.find("\"version\": 4"), std::string::npos) << text;
+    EXPECT_EQ(projectFromJson(text, file).data.modality, "MR");
+    std::string bad = text;
+    bad.replace(bad.find("\"MR\""), 4, "\"XR\"");
+    try {
+        projectFromJson(bad, file);
+        ADD_FAILURE() << "an unknown modality was read";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("data.modality: unknown modality 'XR'"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 // The automatic exposure and the tone curve are saved (version 3); a project without them (an
 // older one) keeps the fixed exposure and the clip curve it was seen with.
 TEST(ProjectRoundTrip, ToneMappingCurveAndAutoExposure) {

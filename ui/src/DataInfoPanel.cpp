@@ -1,10 +1,14 @@
 #include "ui/DataInfoPanel.h"
 
+#include <QComboBox>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "core/ModalityInference.h"
+#include "core/Presets.h"
 #include "ui/SceneDocument.h"
 #include "ui/VolumeAxesWidget.h"
 
@@ -21,25 +25,55 @@ DataInfoPanel::DataInfoPanel(SceneDocument* document, QWidget* parent)
     scroll->setWidget(label_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    modalityRow_ = new QWidget(this);
+    modality_ = new QComboBox(modalityRow_);
+    for (const std::string& code : modalityCodes()) {
+        if (code == "XC") continue;  // colour data is colour, whatever is chosen
+        modality_->addItem(QString::fromStdString(modalityTitle(code)),
+                           QString::fromStdString(code));
+    }
+    modality_->setToolTip(
+        tr("The file does not say what kind of scan this is; the modality was inferred. "
+           "Choosing another applies the preset that suits it."));
+    auto* modalityLayout = new QHBoxLayout(modalityRow_);
+    modalityLayout->setContentsMargins(0, 0, 0, 0);
+    modalityLayout->addWidget(new QLabel(tr("Modality:"), modalityRow_));
+    modalityLayout->addWidget(modality_, 1);
+    connect(modality_, &QComboBox::activated, this, &DataInfoPanel::chooseModality);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(modalityRow_);
     layout->addWidget(scroll, 1);
     auto* orientation = new QGroupBox(tr("Orientation"), this);
     axes_ = new VolumeAxesWidget(document_, orientation);
     (new QVBoxLayout(orientation))->addWidget(axes_);
     layout->addWidget(orientation);
     connect(document_, &SceneDocument::sceneReplaced, this, &DataInfoPanel::refresh);
+    connect(document_, &SceneDocument::modalityChanged, this, &DataInfoPanel::refresh);
     refresh();
+}
+
+void DataInfoPanel::chooseModality(int index) {
+    if (!document_->hasVolume() || index < 0) return;
+    const QString code = modality_->itemData(index).toString();
+    const Volume& v = *document_->scene().volume;
+    const std::string preset = choosePreset(v, code.toStdString(), document_->info().headScan);
+    document_->setModality(code, presetMaterials(preset, v),
+                           tr("Modality %1").arg(modality_->itemText(index)));
 }
 
 QString DataInfoPanel::text() const { return label_->text(); }
 
 void DataInfoPanel::refresh() {
+    const VolumeInfo& info = document_->info();
+    const bool inferred =
+        document_->hasVolume() && !info.inferredModality.isEmpty() && info.kind == DataKind::Scalar;
+    modalityRow_->setVisible(inferred);
+    if (inferred) modality_->setCurrentIndex(modality_->findData(info.modality));
     if (!document_->hasVolume()) {
         label_->setText(tr("No volume loaded."));
         return;
     }
-    const VolumeInfo& info = document_->info();
     const Volume& v = *document_->scene().volume;
     const glm::ivec3 d = v.dims();
     const glm::dvec3 s = v.spacing();
@@ -54,7 +88,18 @@ void DataInfoPanel::refresh() {
     row(tr("Data"), info.title);
     row(tr("Source"), info.sourcePath);
     row(tr("Format"), info.format);
-    row(tr("Modality"), info.modality);
+    const QString modality = QString::fromStdString(modalityTitle(info.modality.toStdString()));
+    if (info.inferredModality.isEmpty()) {
+        row(tr("Modality"), info.modality.isEmpty() ? QString() : modality);
+    } else if (info.modality == info.inferredModality) {
+        row(tr("Modality"), tr("%1 (inferred from %2)").arg(modality, info.modalityInferredFrom));
+    } else {
+        row(tr("Modality"),
+            tr("%1 (chosen; inferred %2 from %3)")
+                .arg(modality,
+                     QString::fromStdString(modalityTitle(info.inferredModality.toStdString())),
+                     info.modalityInferredFrom));
+    }
     row(tr("Patient"), info.patient);
     row(tr("Study"), info.study);
     row(tr("Series"), info.series);

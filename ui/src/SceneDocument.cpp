@@ -115,6 +115,25 @@ void SceneDocument::setVolumeAxes(const VolumeAxes& axes, const QString& text) {
     undo_.endMacro();
 }
 
+void SceneDocument::setModality(const QString& modality,
+                                const std::vector<Material>& presetMaterials, const QString& text) {
+    if (modality == info_.modality || !hasVolume()) return;
+    undo_.beginMacro(text);
+    undo_.push(new ChangeValue<QString>(
+        text, [this](const QString& m) { applyModality(m); }, info_.modality, modality));
+    setClassification(TransferFunction{}, presetMaterials, text);
+    undo_.endMacro();
+}
+
+void SceneDocument::restoreModality(const QString& modality) {
+    if (modality != info_.modality) applyModality(modality);
+}
+
+void SceneDocument::applyModality(const QString& modality) {
+    info_.modality = modality;
+    emit modalityChanged();
+}
+
 void SceneDocument::setToneMapping(const ToneMapping& tone, const QString& text,
                                    quint64 mergeSerial) {
     if (tone == tone_) return;

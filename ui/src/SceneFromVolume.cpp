@@ -33,6 +33,7 @@ LoadedScene sceneFromVolume(const io::LoadedVolume& loaded, const QString& sourc
     out.scene = io::buildScene(loaded).scene;
     out.settings = carryOver(current, out.scene);
     out.info = volumeInfo(loaded.metadata, sourcePath, loaded.volume->isColor());
+    out.info.headScan = isHeadScan(*loaded.volume, io::modalityHints(loaded));
     if (loaded.labels && !loaded.labelTable.empty()) {
         // A slice stack with a segmentation: offered through "materials from label volume".
         out.info.warnings << tr(
@@ -52,6 +53,10 @@ VolumeInfo volumeInfo(const io::VolumeMetadata& md, const QString& sourcePath, b
     const std::string_view format = io::formatName(md.format);
     info.format = QString::fromUtf8(format.data(), int(format.size()));
     info.modality = q(md.modality);
+    if (!md.modalityInferredFrom.empty()) {
+        info.inferredModality = info.modality;
+        info.modalityInferredFrom = q(md.modalityInferredFrom);
+    }
     info.patient = q(md.patientName);
     if (!md.patientId.empty()) info.patient += QStringLiteral(" (%1)").arg(q(md.patientId));
     info.study = q(md.studyDescription);

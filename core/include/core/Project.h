@@ -31,8 +31,8 @@ struct Project {
     /// The newest format this build writes (it writes the lowest version that holds the
     /// project); it reads this version and every older one. 2 added data.pacs and data.axes,
     /// 3 the slice views, measurements and the scissors' cut, and toneMapping.autoExposure and
-    /// toneMapping.curve.
-    static constexpr int kFormatVersion = 3;
+    /// toneMapping.curve, 4 data.modality.
+    static constexpr int kFormatVersion = 4;
     /// The file name extension, with its dot.
     static constexpr std::string_view kExtension = ".diaphane";
 

@@ -34,6 +34,9 @@ struct ProjectDataSource {
     /// A label map on the data's grid (absolute path); when set, the scene renders the labels,
     /// one material per label, instead of the data. Empty: none.
     std::string labelsPath;
+    /// Version 4: the modality the user chose for data whose file gives none ("CT", "MR",
+    /// "PT", "OT": core/ModalityInference.h); empty: as inferred on loading.
+    std::string modality;
 
     /// Where data retrieved from a PACS came from (File > Open from PACS); `path` is then the
     /// series' folder in the local cache. Empty for data opened from disk.

@@ -1,10 +1,13 @@
 #pragma once
 // What the loaded data is: source, patient/study/series, grid, spacing, physical size, value
-// range and anything the loader warned about; below it the orientation controls
-// (VolumeAxesWidget) for data that does not say how it lies.
+// range and anything the loader warned about; for data whose file gives no modality, the one
+// inferred ("Modality: MR (inferred from the value range)") with a choice of another, which
+// applies the preset that suits it (undoable, saved in the project); below it the orientation
+// controls (VolumeAxesWidget) for data that does not say how it lies.
 
 #include <QWidget>
 
+class QComboBox;
 class QLabel;
 
 namespace diaphane::ui {
@@ -20,12 +23,17 @@ public:
     /// The panel's text (for tests and copying).
     QString text() const;
     VolumeAxesWidget* axesWidget() const { return axes_; }
+    /// The modality choice (hidden when the file gives the modality).
+    QComboBox* modalityBox() const { return modality_; }
 
 private:
     void refresh();
+    void chooseModality(int index);
 
     SceneDocument* document_;
     QLabel* label_;
+    QWidget* modalityRow_;
+    QComboBox* modality_;
     VolumeAxesWidget* axes_;
 };
 

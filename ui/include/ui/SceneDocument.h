@@ -88,6 +88,14 @@ public:
     /// and plane follow the anatomy, and the camera frames the volume anew.
     void setVolumeAxes(const VolumeAxes& axes, const QString& text);
 
+    /// What the data is, chosen by the user for data whose file does not say (an inferred
+    /// modality, VolumeInfo): "CT", "MR", "PT", "OT" (core/ModalityInference.h), with the
+    /// materials of the preset that suits it; one undo step.
+    void setModality(const QString& modality, const std::vector<Material>& presetMaterials,
+                     const QString& text);
+    /// A project's modality as it opens (not an edit: no undo step).
+    void restoreModality(const QString& modality);
+
     /// Rulers and ROIs on the slices (one undo step).
     void setMeasurements(const Measurements& measurements, const QString& text);
     const Measurements& measurements() const { return measurements_; }
@@ -126,6 +134,8 @@ signals:
     void measurementsChanged();
     void interactionChanged(bool interacting);
     void toneMappingChanged();
+    /// info().modality changed (setModality, its undo, restoreModality).
+    void modalityChanged();
 
 private:
     void applyTransferFunction(const TransferFunction& tf);
@@ -133,6 +143,7 @@ private:
     void applyLighting(const Lighting& lighting);
     void applyRenderSettings(const RenderSettings& settings);
     void applyVolumeAxes(const VolumeAxes& axes);
+    void applyModality(const QString& modality);
     void applyCut(const std::shared_ptr<const CutMask>& cut);
 
     Scene scene_;

@@ -12,7 +12,14 @@ struct VolumeInfo {
     QString title;       ///< one line for the window title ("head phantom (colour)", a file)
     QString sourcePath;  ///< file or folder it came from; empty for built-in data
     QString format;      ///< "DICOM", "NRRD", "built-in phantom", ...
-    QString modality;    ///< "CT", "MR", "" when unknown
+    QString modality;    ///< "CT", "MR", "PT", ...; "" when unknown (core/ModalityInference.h)
+    /// When the file gave no modality: the one inferred and from what ("the value range");
+    /// the user may set another (SceneDocument::setModality, saved in the project). Empty
+    /// when the file said.
+    QString inferredModality;
+    QString modalityInferredFrom;
+    /// The data is a head (the MR brain preset rather than the body one).
+    bool headScan = false;
     QString patient;
     QString study;
     QString series;
