@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileInfo>
 #include <QSettings>
 #include <QSignalSpy>
@@ -18,6 +20,7 @@
 #include "UiTestSupport.h"
 #include "core/WorkCounters.h"
 #include "render/GpuRayCaster.h"
+#include "ui/ExampleFiles.h"
 #include "ui/MainWindow.h"
 #include "ui/OrientationMarker.h"
 #include "ui/ProjectController.h"
@@ -63,7 +66,7 @@ protected:
 
 TEST_F(AppDemoTest, StartsOnTheRealChestCtExample) {
     ASSERT_TRUE(test::waitFor([&] {
-        return window_->windowTitle().contains(QStringLiteral("chest-ct.diaphane"));
+        return window_->windowTitle().contains(QStringLiteral("chest-ct (example)"));
     })) << window_->windowTitle().toStdString();
     EXPECT_FALSE(doc()->scene().volume->isColor());
     EXPECT_EQ(doc()->scene().volume->dims(), glm::ivec3(256, 256, 48));
@@ -75,6 +78,41 @@ TEST_F(AppDemoTest, StartsOnTheRealChestCtExample) {
     EXPECT_FALSE(window_->isWindowModified()) << "a measured exposure is not an edit";
     const QImage shown = test::viewportImage(viewport());
     EXPECT_GT(test::foregroundFraction(shown), 0.1) << "the chest is in view";
+
+    // File > Save on the shipped example asks where to save, as Save As does, suggesting its
+    // name elsewhere, and leaves the shipped file as it was; the next Save goes to the copy.
+    ProjectController* projects = window_->projects();
+    EXPECT_TRUE(projects->currentFile().isEmpty()) << "opened as untitled, from the example";
+    const QString shipped = demoProject();
+    QFile original(shipped);
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    const QByteArray before = original.readAll();
+    original.close();
+    QTemporaryDir dir;
+    const QString mine = dir.filePath(QStringLiteral("mine.diaphane"));
+    QStringList suggestions;
+    projects->setSaveAsPrompt([&](const QString& suggestion) {
+        suggestions << suggestion;
+        return mine;
+    });
+    window_->editorModel()->editMaterial(0, QStringLiteral("Change opacity"), 0,
+                                         [](Material& m) { m.opacity *= 0.5f; });
+    auto* save = window_->findChild<QAction*>(QStringLiteral("action.save"));
+    ASSERT_TRUE(save);
+    save->trigger();
+    ASSERT_EQ(suggestions.size(), 1) << "Save asked where to save";
+    EXPECT_EQ(QFileInfo(suggestions.front()).fileName(), QStringLiteral("chest-ct.diaphane"));
+    EXPECT_NE(QFileInfo(suggestions.front()).absolutePath(), QFileInfo(shipped).absolutePath());
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    EXPECT_EQ(original.readAll(), before) << "the shipped example is untouched";
+    EXPECT_TRUE(QFileInfo::exists(mine));
+    EXPECT_EQ(QFileInfo(projects->currentFile()), QFileInfo(mine));
+    EXPECT_FALSE(window_->isWindowModified());
+    window_->editorModel()->editMaterial(0, QStringLiteral("Change opacity"), 0,
+                                         [](Material& m) { m.opacity *= 0.5f; });
+    save->trigger();
+    EXPECT_EQ(suggestions.size(), 1) << "saved to the copy without asking";
+    EXPECT_FALSE(window_->isWindowModified());
 }
 
 TEST_F(AppTest, StartsOnTheDemoAndItsViewportShowsTheRenderersImage) {

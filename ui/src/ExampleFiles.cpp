@@ -31,6 +31,21 @@ QStringList exampleProjects() {
     return out;
 }
 
+bool isShippedExample(const QString& projectFile) {
+    const QFileInfo file(projectFile);
+    if (!file.exists()) return false;
+    const QString folder = file.absoluteDir().canonicalPath();
+    const QStringList shipped = {
+        examplesDir(), QDir(QStringLiteral(DIAPHANE_EXAMPLES_SOURCE_DIR)).canonicalPath(),
+        QDir(QCoreApplication::applicationDirPath())
+            .absoluteFilePath(QStringLiteral("../share/diaphane/examples"))};
+    for (const QString& dir : shipped) {
+        const QString canonical = QDir(dir).canonicalPath();
+        if (!canonical.isEmpty() && folder == canonical) return true;
+    }
+    return !file.isWritable();
+}
+
 QString demoProject() {
     const QString dir = examplesDir();
     if (dir.isEmpty()) return {};

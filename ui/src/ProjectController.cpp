@@ -14,6 +14,7 @@
 #include "export/ProjectVolume.h"
 #include "io/LoadCancelled.h"
 #include "io/VolumeFormat.h"
+#include "ui/ExampleFiles.h"
 #include "ui/OpenController.h"
 #include "ui/SceneDocument.h"
 #include "ui/SceneFromVolume.h"
@@ -100,6 +101,11 @@ Project ProjectController::currentProject() const {
         data.phantomColor = shown.phantomColor;
     }
     data.axes = document_->volumeAxes();
+    // Saved only when the user chose another modality than the one inferred.
+    const VolumeInfo& info = document_->info();
+    data.modality = !info.inferredModality.isEmpty() && info.modality != info.inferredModality
+                        ? info.modality.toStdString()
+                        : std::string();
     Project p = projectFromScene(document_->scene(), document_->renderSettings(),
                                  document_->toneMapping(), data);
     p.slices = document_->sliceViews();
@@ -108,6 +114,7 @@ Project ProjectController::currentProject() const {
 }
 
 void ProjectController::dataOpened(const QString& path) {
+    templateFile_.clear();
     // New data is a new, untitled project.
     setCurrentFile(QString());
     if (path.isEmpty()) {
@@ -166,9 +173,12 @@ bool ProjectController::save() {
 
 bool ProjectController::saveAs() {
     const QString suggestion =
-        currentFile_.isEmpty()
-            ? QDir(projectFolder()).filePath(tr("untitled") + QStringLiteral(".diaphane"))
-            : currentFile_;
+        currentFile_.isEmpty() ? QDir(projectFolder())
+                                     .filePath((templateFile_.isEmpty()
+                                                    ? tr("untitled")
+                                                    : QFileInfo(templateFile_).completeBaseName()) +
+                                               QStringLiteral(".diaphane"))
+                               : currentFile_;
     const QString file = saveAsPrompt_
                              ? saveAsPrompt_(suggestion)
                              : QFileDialog::getSaveFileName(parent_, tr("Save project"), suggestion,
@@ -193,6 +203,7 @@ bool ProjectController::saveTo(const QString& file) {
 
 void ProjectController::newProject() {
     if (busy() || !maybeSave()) return;
+    templateFile_.clear();
     if (opener_) {
         opener_->openDemo();  // emits loaded(""): the demo phantom, untitled
     }
@@ -223,7 +234,8 @@ void ProjectController::load(const QString& file) {
         showError(file, q(e.reason()), tr("open"));
         return;
     }
-    rememberFolder(file);
+    // Not the examples' folder: saving there would offer to overwrite what was shipped.
+    if (!isShippedExample(file)) rememberFolder(file);
     startLoad(std::move(project), QFileInfo(file).absoluteFilePath());
 }
 
@@ -368,12 +380,18 @@ void ProjectController::finishLoad() {
         info.kind = DataKind::Labels;
         info.units = tr("label");
     }
-    info.title = QFileInfo(loadingFile_).fileName();
+    // A shipped example opens as an untitled project made from it: Save asks where to save
+    // and never overwrites the shipped file (nor fails on a read-only install).
+    const bool example = isShippedExample(loadingFile_);
+    info.title = example ? tr("%1 (example)").arg(QFileInfo(loadingFile_).completeBaseName())
+                         : QFileInfo(loadingFile_).fileName();
+    if (!d.modality.empty() && !info.inferredModality.isEmpty()) info.modality = q(d.modality);
     document_->replaceScene(r.scene, loading_.settings, info, d.axes);
     document_->restoreSliceState(loading_.slices, loading_.measurements);
     document_->restoreToneMapping(loading_.toneMapping);
     data_ = d;
-    setCurrentFile(loadingFile_);
+    templateFile_ = example ? loadingFile_ : QString();
+    setCurrentFile(example ? QString() : loadingFile_);
     emit opened(loadingFile_);
 }
 

@@ -15,6 +15,12 @@ QString examplesDir();
 /// The example projects (*.diaphane) in examplesDir(), sorted by name.
 QStringList exampleProjects();
 
+/// Whether a project file is a shipped example (in examplesDir(), the source tree's
+/// resources/examples or the installed share/diaphane/examples) or one that cannot be
+/// written: it opens as an untitled project made from it, so that Save asks where to save
+/// rather than overwriting it.
+bool isShippedExample(const QString& projectFile);
+
 /// The project the application starts on (the real chest CT); empty when it is not there.
 QString demoProject();
 

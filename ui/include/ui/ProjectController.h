@@ -106,6 +106,9 @@ private:
     QWidget* parent_;
     ProjectDataSource data_;
     QString currentFile_;
+    /// The shipped example the untitled project was opened from (its name is Save As's
+    /// suggestion); empty otherwise.
+    QString templateFile_;
 
     // The running load.
     QFutureWatcher<LoadResult>* watcher_ = nullptr;
