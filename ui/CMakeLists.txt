@@ -21,6 +21,7 @@ add_library(diaphane_ui STATIC
     include/ui/LightSphereWidget.h
     include/ui/LightingPanel.h
     include/ui/MainWindow.h
+    include/ui/MinipAdvisor.h
     include/ui/MaterialPanel.h
     include/ui/MeasurementsPanel.h
     include/ui/MethodText.h
@@ -78,6 +79,7 @@ add_library(diaphane_ui STATIC
     src/LightSphereWidget.cpp
     src/LightingPanel.cpp
     src/MainWindow.cpp
+    src/MinipAdvisor.cpp
     src/MaterialPanel.cpp
     src/MeasurementsPanel.cpp
     src/MethodText.cpp

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
@@ -18,9 +20,11 @@
 
 #include "DicomWriter.h"
 #include "UiTestSupport.h"
+#include "core/Presets.h"
 #include "support/TestSupport.h"
 #include "ui/DataInfoPanel.h"
 #include "ui/MainWindow.h"
+#include "ui/MinipAdvisor.h"
 #include "ui/OpenController.h"
 #include "ui/ProjectController.h"
 #include "ui/RecentFiles.h"
@@ -278,6 +282,132 @@ TEST_F(LoadTest, AVolumeWithoutOrientationSaysSoInTheDataPanel) {
     projects->openProject(project);
     ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
     panelSaysSo();
+    QDir(dir).removeRecursively();
+}
+
+// An NRRD says nothing of its modality: the data panel shows the one inferred (MR: unsigned
+// values over a dark background) with a choice of another, which applies the preset that suits
+// it as one undo step and is saved in the project.
+TEST_F(LoadTest, AnInferredModalityIsShownAndCanBeChanged) {
+    const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-modality"));
+    const QString nrrd = QDir(dir).filePath(QStringLiteral("scan.nrrd"));
+    {
+        QFile f(nrrd);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(
+            "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 2 2 2\n"
+            "encoding: raw\n\n");
+        QByteArray voxels(16 * 16 * 16, '\0');
+        for (int k = 0; k < 16; ++k)
+            for (int j = 0; j < 16; ++j)
+                for (int i = 0; i < 16; ++i) {
+                    const int r2 = (i - 8) * (i - 8) + (j - 8) * (j - 8) + (k - 8) * (k - 8);
+                    voxels[(k * 16 + j) * 16 + i] = char(r2 < 30 ? 120 + (i * 7 + j) % 60 : 3);
+                }
+        f.write(voxels);
+    }
+    OpenController* opener = window_->opener();
+    QSignalSpy loaded(opener, &OpenController::loaded);
+    opener->openPath(nrrd);
+    ASSERT_TRUE(test::waitFor([&] { return loaded.count() > 0; }));
+    SceneDocument* doc = window_->document();
+    DataInfoPanel* panel = window_->dataInfoPanel();
+    EXPECT_EQ(doc->info().modality, QStringLiteral("MR"));
+    EXPECT_TRUE(panel->text().contains(QStringLiteral("MR (inferred from the value range)")))
+        << panel->text().toStdString();
+    QComboBox* box = panel->modalityBox();
+    ASSERT_FALSE(box->isHidden());
+    EXPECT_EQ(box->currentData().toString(), QStringLiteral("MR"));
+    const std::vector<Material> mr = doc->scene().materials;
+    EXPECT_EQ(mr.back().name, "bright tissue") << "an MR preset, not the foreground blob";
+
+    // Choose PET: the PET preset, one undo step.
+    const int pet = box->findData(QStringLiteral("PT"));
+    box->setCurrentIndex(pet);
+    emit box->activated(pet);
+    EXPECT_EQ(doc->info().modality, QStringLiteral("PT"));
+    EXPECT_EQ(doc->scene().materials.back().name, "hot spots");
+    EXPECT_TRUE(panel->text().contains(QStringLiteral("PET (chosen; inferred MR from")))
+        << panel->text().toStdString();
+    doc->undoStack()->undo();
+    EXPECT_EQ(doc->info().modality, QStringLiteral("MR"));
+    EXPECT_EQ(doc->scene().materials, mr);
+    EXPECT_EQ(box->currentData().toString(), QStringLiteral("MR"));
+    doc->undoStack()->redo();
+    EXPECT_EQ(doc->info().modality, QStringLiteral("PT"));
+
+    // Saved in the project and back on opening it.
+    ProjectController* projects = window_->projects();
+    projects->setSavePrompt([](const QString&) { return ProjectController::SaveChoice::Discard; });
+    const QString project = QDir(dir).filePath(QStringLiteral("scan.diaphane"));
+    ASSERT_TRUE(projects->saveTo(project));
+    EXPECT_EQ(projects->currentProject().data.modality, "PT");
+    QSignalSpy opened(projects, &ProjectController::opened);
+    opener->openDemo();
+    EXPECT_TRUE(box->isHidden()) << "the demo's modality is not inferred";
+    projects->openProject(project);
+    ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
+    EXPECT_EQ(doc->info().modality, QStringLiteral("PT"));
+    EXPECT_EQ(doc->info().inferredModality, QStringLiteral("MR"));
+    EXPECT_EQ(doc->scene().materials.back().name, "hot spots");
+    EXPECT_EQ(box->currentData().toString(), QStringLiteral("PT"));
+    QDir(dir).removeRecursively();
+}
+
+// MinIP on a CT with the bone preset shows nothing (the darkest value on every ray is the air
+// around the body, which the preset makes transparent): the status bar offers the lung window
+// inside the body, which applies the lung preset and crops to the body in one undo step.
+TEST_F(LoadTest, MinipOnCtOffersTheLungWindowInsideTheBody) {
+    const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-minip"));
+    const QString nrrd = QDir(dir).filePath(QStringLiteral("chest.nrrd"));
+    constexpr int n = 24;
+    {
+        QFile f(nrrd);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(
+            "NRRD0004\ntype: int16\ndimension: 3\nsizes: 24 24 24\nspacings: 2 2 2\n"
+            "endian: little\nencoding: raw\n\n");
+        QByteArray voxels(n * n * n * 2, '\0');
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    // Air around a body (40 HU) from i, j = 6 to 17 with a lung (-850) inside.
+                    const bool body = i >= 6 && i < 18 && j >= 6 && j < 18;
+                    const bool lung = i >= 9 && i < 15 && j >= 9 && j < 15;
+                    const qint16 hu = lung ? -850 : body ? 40 : -1000;
+                    const int at = 2 * ((k * n + j) * n + i);
+                    voxels[at] = char(hu & 0xff);
+                    voxels[at + 1] = char((hu >> 8) & 0xff);
+                }
+        f.write(voxels);
+    }
+    OpenController* opener = window_->opener();
+    QSignalSpy loaded(opener, &OpenController::loaded);
+    opener->openPath(nrrd);
+    ASSERT_TRUE(test::waitFor([&] { return loaded.count() > 0; }));
+    SceneDocument* doc = window_->document();
+    ASSERT_EQ(doc->info().modality, QStringLiteral("CT"));
+    MinipAdvisor* advisor = window_->minipAdvisor();
+    EXPECT_TRUE(advisor->button()->isHidden()) << "no advice before MinIP";
+    const std::vector<Material> bone = doc->scene().materials;
+    RenderSettings s = doc->renderSettings();
+    s.method = Method::MinIntensity;
+    doc->setRenderSettings(s, QStringLiteral("MinIP"));
+    EXPECT_TRUE(advisor->applies());
+    EXPECT_FALSE(advisor->button()->isHidden());
+    advisor->button()->click();
+    EXPECT_EQ(doc->scene().materials, presetMaterials("ct-lung", *doc->scene().volume));
+    const Clipping& c = doc->renderSettings().clipping;
+    ASSERT_TRUE(c.cropEnabled);
+    const glm::dvec3 inBody = doc->scene().volume->worldFromVoxel(glm::dvec3(7, 7, 12));
+    const glm::dvec3 outside = doc->scene().volume->worldFromVoxel(glm::dvec3(2, 2, 12));
+    EXPECT_TRUE(c.keeps(inBody));
+    EXPECT_FALSE(c.keeps(outside)) << "the air around the body is cropped away";
+    EXPECT_TRUE(advisor->button()->isHidden()) << "applied: the advice goes";
+    doc->undoStack()->undo();
+    EXPECT_EQ(doc->scene().materials, bone);
+    EXPECT_FALSE(doc->renderSettings().clipping.cropEnabled);
+    EXPECT_EQ(doc->renderSettings().method, Method::MinIntensity) << "one undo step";
     QDir(dir).removeRecursively();
 }
 

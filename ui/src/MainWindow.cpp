@@ -48,6 +48,7 @@
 #include "ui/SliceWindow.h"
 #include "ui/SurfacePicker.h"
 #include "ui/TransferFunctionEditorModel.h"
+#include "ui/MinipAdvisor.h"
 #include "ui/TransferFunctionPanel.h"
 #include "ui/TransferFunctionWidget.h"
 #include "ui/UndoShortcutFilter.h"
@@ -258,6 +259,7 @@ void MainWindow::createMenus() {
     rebuildRecentMenu();
     file->addSeparator();
     QAction* save = file->addAction(tr("&Save Project"), projects_, &ProjectController::save);
+    save->setObjectName(QStringLiteral("action.save"));
     save->setShortcut(QKeySequence::Save);
     QAction* saveAs =
         file->addAction(tr("Save Project &As..."), projects_, &ProjectController::saveAs);
@@ -381,6 +383,7 @@ void MainWindow::createStatusBar() {
     statusBar()->addWidget(rendererLabel_, 1);
     statusBar()->addPermanentWidget(templateLabel_);
     statusBar()->addPermanentWidget(frameLabel_);
+    minipAdvisor_ = new MinipAdvisor(document_, statusBar());
     rendererLabel_->setText(viewport_->rendererDescription());
     // The voxel under the mouse on a slice: position, value and material.
     connect(viewLayout_, &ViewLayoutWidget::hovered, this, [this](const QString& readout) {

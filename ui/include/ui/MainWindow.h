@@ -18,6 +18,7 @@ class ElidedLabel;
 class ExportController;
 class LightingPanel;
 class MaterialPanel;
+class MinipAdvisor;
 class MeasurementsPanel;
 class OpenController;
 class PacsDialog;
@@ -61,6 +62,8 @@ public:
     void newMaterialFromCursor();
     TransferFunctionEditorModel* editorModel() const { return editorModel_; }
     TransferFunctionPanel* transferFunctionPanel() const { return tfPanel_; }
+    /// The status bar's MinIP advice (lung window inside the body).
+    MinipAdvisor* minipAdvisor() const { return minipAdvisor_; }
     MaterialPanel* materialPanel() const { return materialPanel_; }
     LightingPanel* lightingPanel() const { return lightingPanel_; }
     ScatteringPanel* scatteringPanel() const { return scatteringPanel_; }
@@ -104,6 +107,7 @@ private:
     SurfacePicker* picker_;
     ScissorsController* scissors_;
     TransferFunctionPanel* tfPanel_;
+    MinipAdvisor* minipAdvisor_ = nullptr;
     MaterialPanel* materialPanel_;
     LightingPanel* lightingPanel_;
     ScatteringPanel* scatteringPanel_;
