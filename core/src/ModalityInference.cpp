@@ -124,8 +124,12 @@ std::string modalityTitle(std::string_view code) {
 
 bool isHeadScan(const Volume& volume, const ModalityHints& hints) {
     const std::vector<std::string> words = wordsOf(hints.text);
-    if (anyWord(words, {"brain", "head", "neuro", "skull", "cerebrum", "cranial", "mprage", "flair",
-                        "epi", "bold", "fmri", "dti"})) {
+    // Prefixes too: "brain1_image", "headneck" name heads.
+    const bool named = std::any_of(words.begin(), words.end(), [](const std::string& w) {
+        return w.rfind("brain", 0) == 0 || w.rfind("head", 0) == 0 || w.rfind("neuro", 0) == 0;
+    });
+    if (named || anyWord(words, {"skull", "cerebrum", "cranial", "mprage", "flair", "epi", "bold",
+                                 "fmri", "dti"})) {
         return true;
     }
     if (anyWord(words, {"body",  "abdomen", "chest", "thorax", "pelvis", "prostate", "breast",
