@@ -82,7 +82,7 @@ std::vector<Material> histogramPresetMaterials(std::string_view preset, const Vo
         const double edge = 0.08 * (high - t);
         // The ramp starts at the threshold, so the background below it stays empty.
         return {makeMaterial("outer tissue", t + 0.5 * edge, low, edge, 0.002f, soft, 0.9f, 1.38f),
-                makeMaterial("brain", low, high, edge, 0.05f, pale, 0.9f, 1.40f)};
+                makeMaterial("brain", low, high, edge, 0.015f, pale, 0.9f, 1.40f)};
     }
     if (preset == "mr-body") {
         // Body MR: organs and muscle (the middle of the foreground) faint, the brightest tenth
