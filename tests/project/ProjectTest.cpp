@@ -652,7 +652,8 @@ TEST(ProjectModel, EveryFieldOfTheSavedStructsIsKnown) {
     EXPECT_EQ(fieldCount<ColorStop>(), 2u) << "ColorStop";
     EXPECT_EQ(fieldCount<ToneMapping>(), 5u) << "ToneMapping";
     EXPECT_EQ(fieldCount<PathTraceSettings>(), 8u) << "PathTraceSettings";
-    EXPECT_EQ(fieldCount<ProjectDataSource>(), 15u) << "ProjectDataSource";  // + pacs, axes
+    EXPECT_EQ(fieldCount<ProjectDataSource>(), 16u)
+        << "ProjectDataSource";  // + pacs, axes, modality
     EXPECT_EQ(fieldCount<ProjectDataSource::PacsOrigin>(), 3u) << "PacsOrigin";
     EXPECT_EQ(fieldCount<SliceViewSettings>(), 11u) << "SliceViewSettings";
     EXPECT_EQ(fieldCount<SliceViewState>(), 2u) << "SliceViewState";

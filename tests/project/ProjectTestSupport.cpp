@@ -30,6 +30,7 @@ Project everySettingProject(const std::string& dataDir, bool createFiles) {
     d.pacs.studyUid = "1.2.840.113619.2.55.3.604688119.971.1184";
     d.pacs.seriesUid = d.seriesUid;
     d.axes = *VolumeAxes::fromCode("SRA");
+    d.modality = "PT";
     if (createFiles) {
         fs::create_directories(d.path);
         std::ofstream(d.labelsPath) << "x";
