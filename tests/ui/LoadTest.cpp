@@ -316,7 +316,7 @@ TEST_F(LoadTest, AnInferredModalityIsShownAndCanBeChanged) {
     EXPECT_TRUE(panel->text().contains(QStringLiteral("MR (inferred from the value range)")))
         << panel->text().toStdString();
     QComboBox* box = panel->modalityBox();
-    ASSERT_FALSE(box->isHidden());
+    ASSERT_TRUE(box->isVisibleTo(panel));
     EXPECT_EQ(box->currentData().toString(), QStringLiteral("MR"));
     const std::vector<Material> mr = doc->scene().materials;
     EXPECT_EQ(mr.back().name, "bright tissue") << "an MR preset, not the foreground blob";
@@ -344,7 +344,7 @@ TEST_F(LoadTest, AnInferredModalityIsShownAndCanBeChanged) {
     EXPECT_EQ(projects->currentProject().data.modality, "PT");
     QSignalSpy opened(projects, &ProjectController::opened);
     opener->openDemo();
-    EXPECT_TRUE(box->isHidden()) << "the demo's modality is not inferred";
+    EXPECT_FALSE(box->isVisibleTo(panel)) << "the demo's modality is not inferred";
     projects->openProject(project);
     ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
     EXPECT_EQ(doc->info().modality, QStringLiteral("PT"));
