@@ -126,6 +126,7 @@ if(TARGET diaphane_io)
         io/IoTestUtil.cpp
         io/LabelDataTest.cpp
         io/LabelTableTest.cpp
+        io/ModalityInferenceTest.cpp
         io/ResearchFormatTest.cpp
         io/SliceSpacingTest.cpp
         io/SliceStackTest.cpp
