@@ -25,8 +25,13 @@ Classification::Classification(const TransferFunction& tf, const std::vector<Mat
     table_.resize(kTableSize);
     for (int i = 0; i < kTableSize; ++i) {
         const Optics o = evaluate(lo + tableStep_ * i);
-        table_[i] = {o.sigmaT, o.color, o.material};
+        table_[i] = {o.sigmaT, o.color, o.material, 0.0f};
     }
+}
+
+void Classification::tabulateStep(double dsMm) {
+    tabulatedStep_ = dsMm;
+    for (Entry& e : table_) e.stepAlpha = float(-std::expm1(-double(e.sigmaT) * dsMm));
 }
 
 Optics Classification::evaluate(double s) const {

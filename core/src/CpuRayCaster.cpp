@@ -16,10 +16,35 @@ namespace {
 
 constexpr int kTileSize = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A segment this close to the step (relative) is a whole step: the table's opacity holds.
+constexpr double kWholeStep = 1e-9;
 
 float smoothstep(float a, float b, float x) {
     const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
+}
+
+// x^kPhongShininess by repeated squaring (the exponent is a power of two): exact up to rounding,
+// without pow()'s log and exp per sample.
+float specularPower(float x) {
+    static_assert(raycast::kPhongShininess == 32.0f, "specularPower squares five times");
+    for (int i = 0; i < 5; ++i) x *= x;
+    return x;
+}
+
+// Blinn-Phong S on a world-space gradient g (scalar units per mm), blended with 1 where the
+// gradient is weak; the normal faces the eye.
+float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye) {
+    const float mag = glm::length(g);
+    const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, mag);
+    if (w <= 0.0f) return 1.0f;
+    glm::vec3 n = -g / mag;
+    if (glm::dot(n, toEye) < 0.0f) n = -n;
+    const float diffuse = std::max(0.0f, glm::dot(n, toLight));
+    const glm::vec3 h = glm::normalize(toLight + toEye);
+    const float spec = specularPower(std::max(0.0f, glm::dot(n, h)));
+    const float s = raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec;
+    return (1.0f - w) + w * s;
 }
 
 }  // namespace
@@ -32,19 +57,11 @@ float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, d
 float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const {
     // The sampler's gradient is per mm along the voxel axes; worldFromVoxelLinear_ is
     // direction * diag(spacing), so dividing by the spacing first leaves the rotation alone.
+    // Single precision throughout, as the shader (phong.glsl).
     const VolumeSampler& sampler = p_.sampler();
-    const glm::dvec3 g = p_.worldFromVoxelLinear() *
-                         (glm::dvec3(sampler.gradient(voxel)) / glm::dvec3(sampler.spacing()));
-    const double mag = glm::length(g);
-    const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, float(mag));
-    if (w <= 0.0f) return 1.0f;
-    glm::dvec3 n = -g / mag;
-    if (glm::dot(n, toEye) < 0.0) n = -n;
-    const double diffuse = std::max(0.0, glm::dot(n, toLight));
-    const glm::dvec3 h = glm::normalize(toLight + toEye);
-    const double spec = std::pow(std::max(0.0, glm::dot(n, h)), double(raycast::kPhongShininess));
-    const float s = float(raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec);
-    return (1.0f - w) + w * s;
+    const glm::vec3 g = glm::mat3(p_.worldFromVoxelLinear()) *
+                        (sampler.gradient(voxel) / glm::vec3(sampler.spacing()));
+    return phongFromGradient(g, glm::vec3(toLight), glm::vec3(toEye));
 }
 
 glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
@@ -104,6 +121,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
     if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
     const double ds = s.stepFactor * p_.referenceStepMm();
+    const bool tabulated = classification.tabulatedStepMm() == ds;
     const glm::ivec3 dims = sampler.dims();
     const int bs = blocks.blockSize();
     const glm::ivec3 bdims = blocks.blockDims();
@@ -157,18 +175,22 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             next += ds;
             continue;
         }
-        const Optics optics = classification.lookup(sampler.scalar(pv));
+        const StepOptics optics = classification.lookupStep(sampler.scalar(pv));
         ++r.stats.samples;
         if (optics.sigmaT > 0.0f) {
-            const double x = double(optics.sigmaT) * (b - a);
-            const double alpha = -std::expm1(-x);
+            // Whole steps take the table's opacity; the clipped first and last segments (and a
+            // step the table was not made for) their own.
+            const double len = b - a;
+            const double alpha = tabulated && std::abs(len - ds) <= kWholeStep * ds
+                                     ? double(optics.alpha)
+                                     : -std::expm1(-double(optics.sigmaT) * len);
             glm::vec3 c = optics.color;
             if (sampler.hasColor()) c *= sampler.color(pv);
             const glm::dvec3 world = ray.origin + tm * ray.direction;
             const glm::vec3 scattered = shade(s.method, pv, world, toEye, c, optics.material, T, s,
                                               templates, lightVolume, fluence, r.stats.templates);
             C += (T * alpha) * glm::dvec3(scattered);
-            T *= std::exp(-x);
+            T *= 1.0 - alpha;
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
         }
         a = b;

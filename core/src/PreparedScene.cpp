@@ -102,6 +102,7 @@ bool PreparedScene::current(const Scene& scene, const RenderSettings& settings) 
         return false;
     }
     if (!(scene.lighting == lighting_) || scene.cut != cut_) return false;
+    if (classification_.tabulatedStepMm() != settings.stepFactor * referenceStep_) return false;
     const MethodInfo& m = methodInfo(settings.method);
     if (m.needsTemplates && !templatesCurrent_) return false;
     if (!m.rayCast && (!majorants_ || majorantSerial_ != serials_.classification)) return false;
@@ -133,6 +134,9 @@ PrepareResult PreparedScene::prepare(const Scene& scene, const RenderSettings& s
         ++serials_.lighting;
         result.lightingChanged = true;
     }
+    // The ray caster's opacity of one step per table entry: a new table or step factor.
+    const double stepMm = settings.stepFactor * referenceStep_;
+    if (classification_.tabulatedStepMm() != stepMm) classification_.tabulateStep(stepMm);
     const MethodInfo& method = methodInfo(settings.method);
     // Templates only for methods that read them (the light volume reads them too).
     if (method.needsTemplates && !templatesCurrent_) updateTemplates(result);

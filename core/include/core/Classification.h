@@ -24,6 +24,14 @@ struct Optics {
     int material = -1;      ///< dominant material, -1 when none
 };
 
+/// Optics with the opacity of one step of the tabulated length (Classification::tabulateStep).
+struct StepOptics {
+    float sigmaT = 0.0f;
+    float alpha = 0.0f;  ///< 1 - exp(-σ_t ds) for the tabulated ds, interpolated per entry
+    glm::vec3 color{0.0f};
+    int material = -1;
+};
+
 class Classification {
 public:
     static constexpr int kTableSize = shared::kTableSize;
@@ -52,6 +60,30 @@ public:
         o.material = f < 0.5f ? a.material : b.material;
         return o;
     }
+    /// lookup() plus the opacity of one step of tabulatedStepMm(), interpolated between the
+    /// entries' exact 1 - exp(-σ_t ds) (no transcendental call per sample). Call only after
+    /// tabulateStep().
+    StepOptics lookupStep(float scalar) const {
+        float x = (scalar - lower_) * invStep_;
+        x = x < 0.0f ? 0.0f : (x > float(kTableSize - 1) ? float(kTableSize - 1) : x);
+        if (x != x) x = 0.0f;
+        const int i = int(x);
+        const int j = i + 1 < kTableSize ? i + 1 : i;
+        const float f = x - float(i);
+        const Entry& a = table_[i];
+        const Entry& b = table_[j];
+        StepOptics o;
+        o.sigmaT = a.sigmaT + f * (b.sigmaT - a.sigmaT);
+        o.alpha = a.stepAlpha + f * (b.stepAlpha - a.stepAlpha);
+        o.color = a.color + f * (b.color - a.color);
+        o.material = f < 0.5f ? a.material : b.material;
+        return o;
+    }
+    /// Tabulates each entry's opacity for steps of dsMm (lookupStep()); cheap (one pass over
+    /// the table), done by PreparedScene when the classification or the step changes.
+    void tabulateStep(double dsMm);
+    /// The step lookupStep() answers for, 0 before tabulateStep().
+    double tabulatedStepMm() const { return tabulatedStep_; }
     /// Largest σ_t the table takes for scalars in [lo, hi] (conservative: whole entries).
     float maxSigmaT(float lo, float hi) const;
 
@@ -67,6 +99,7 @@ private:
         float sigmaT;
         glm::vec3 color;
         int material;
+        float stepAlpha;  ///< 1 - exp(-σ_t tabulatedStep_)
     };
     TransferFunction tf_;
     std::vector<Material> materials_;
@@ -74,6 +107,7 @@ private:
     float lower_ = 0.0f;
     float invStep_ = 1.0f;
     double tableStep_ = 1.0;
+    double tabulatedStep_ = 0.0;
     std::vector<Entry> table_;
 };
 
