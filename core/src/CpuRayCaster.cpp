@@ -47,6 +47,35 @@ float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye) {
     return (1.0f - w) + w * s;
 }
 
+// The block of the grid holding voxel-space point p (clamped to the grid).
+glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p) {
+    const int bs = blocks.blockSize();
+    const glm::ivec3 bdims = blocks.blockDims();
+    glm::ivec3 block;
+    for (int ax = 0; ax < 3; ++ax) {
+        const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
+        block[ax] = std::min(cell / bs, bdims[ax] - 1);
+    }
+    return block;
+}
+
+// Where the ray o + t d leaves `block` (t, at most tEnd); the grid's outer faces reach to
+// infinity, so clamped points stay in their edge block.
+double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec3 block,
+                  double tEnd) {
+    const int bs = blocks.blockSize();
+    const glm::ivec3 bdims = blocks.blockDims();
+    double tExit = tEnd;
+    for (int ax = 0; ax < 3; ++ax) {
+        if (d[ax] == 0.0) continue;
+        const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
+        const double hi = block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
+        const double face = d[ax] > 0.0 ? hi : lo;
+        if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
+    }
+    return tExit;
+}
+
 }  // namespace
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
@@ -111,7 +140,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     RayResult r{glm::vec4(0.0f), {}};
     const VolumeSampler& sampler = p_.sampler();
     const BlockGrid& blocks = p_.blocks();
-    const std::vector<std::uint8_t>& blockVisible = p_.blockVisibility();
+    const std::vector<std::uint8_t>& blockVisibility = p_.blockVisibility();
     const Classification& classification = p_.classification();
     const CutMask* cut = p_.cutMask();
     const glm::dvec3 o = glm::dvec3(p_.voxelFromWorld() * glm::dvec4(ray.origin, 1.0));
@@ -123,8 +152,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     const double ds = s.stepFactor * p_.referenceStepMm();
     const bool tabulated = classification.tabulatedStepMm() == ds;
     const glm::ivec3 dims = sampler.dims();
-    const int bs = blocks.blockSize();
-    const glm::ivec3 bdims = blocks.blockDims();
+    double blockExit = -kInf;  // where the ray leaves the block the last sample fell in
+    bool blockVisible = true;
     const glm::dvec3 toEye = -ray.direction;
 
     // Double accumulators: thousands of tiny steps must still give exp(-sigma_t L) to 1e-6.
@@ -140,26 +169,18 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         const double tm = 0.5 * (a + b);
         const glm::dvec3 p = o + tm * d;
         if (s.emptySpaceSkipping) {
-            glm::ivec3 block;
-            for (int ax = 0; ax < 3; ++ax) {
-                const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
-                block[ax] = std::min(cell / bs, bdims[ax] - 1);
+            // The block is looked up once per block the ray enters, not once per sample.
+            if (tm >= blockExit) {
+                const glm::ivec3 block = blockAt(blocks, dims, p);
+                blockVisible = blockVisibility[std::size_t(blocks.blockIndex(block))] != 0;
+                blockExit = blockExitT(blocks, o, d, block, t1);
             }
-            if (!blockVisible[std::size_t(blocks.blockIndex(block))]) {
-                double tExit = t1;
-                for (int ax = 0; ax < 3; ++ax) {
-                    if (d[ax] == 0.0) continue;
-                    const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
-                    const double hi =
-                        block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
-                    const double face = d[ax] > 0.0 ? hi : lo;
-                    if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
-                }
+            if (!blockVisible) {
                 ++r.stats.skippedBlocks;
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
-                if (tExit > next) {
-                    const double n = std::floor((tExit - next) / ds);
+                if (blockExit > next) {
+                    const double n = std::floor((blockExit - next) / ds);
                     a = next + n * ds;
                     next = a + ds;
                 } else {

@@ -3,6 +3,7 @@
 // inline trilinear sampling at continuous voxel coordinates (voxel centres at integers, clamped
 // at the edges). Built once per volume; Volume itself stays in its storage type.
 
+#include <cstddef>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -20,6 +21,7 @@ public:
     glm::dvec3 spacing() const { return spacing_; }
 
     float scalar(glm::vec3 v) const {
+        if (insideCells(v, 0.0f)) return trilinear(cornerOf(v), fractionOf(v));
         Weights w = weights(v);
         const float* s = scalars_.data();
         float r = 0.0f;
@@ -36,6 +38,15 @@ public:
     }
     /// Scalar gradient per millimetre along the voxel axes (central differences one voxel apart).
     glm::vec3 gradient(glm::vec3 v) const {
+        if (insideCells(v, 1.0f)) {
+            // v +- 1 along each axis stays inside: six trilinear samples around one corner.
+            const float* c = cornerOf(v);
+            const glm::vec3 f = fractionOf(v);
+            const std::ptrdiff_t sy = dims_.x, sz = std::ptrdiff_t(dims_.x) * dims_.y;
+            return {(trilinear(c + 1, f) - trilinear(c - 1, f)) * invTwoSpacing_.x,
+                    (trilinear(c + sy, f) - trilinear(c - sy, f)) * invTwoSpacing_.y,
+                    (trilinear(c + sz, f) - trilinear(c - sz, f)) * invTwoSpacing_.z};
+        }
         glm::vec3 g(0.0f);
         for (int a = 0; a < 3; ++a) {
             if (dims_[a] < 2) continue;
@@ -51,6 +62,29 @@ public:
     }
 
 private:
+    /// Whether v lies at least `margin` voxels inside the grid's cells on every axis (false for
+    /// NaN): then the samples need no clamping and the fast paths below hold.
+    bool insideCells(glm::vec3 v, float margin) const {
+        return v.x >= margin && v.y >= margin && v.z >= margin && v.x < maxIndex_.x - margin &&
+               v.y < maxIndex_.y - margin && v.z < maxIndex_.z - margin;
+    }
+    /// The lowest corner voxel of v's cell, and v's place in it (v inside the cells).
+    const float* cornerOf(glm::vec3 v) const {
+        const std::size_t i = std::size_t(v.x), j = std::size_t(v.y), k = std::size_t(v.z);
+        return scalars_.data() + (k * std::size_t(dims_.y) + j) * std::size_t(dims_.x) + i;
+    }
+    static glm::vec3 fractionOf(glm::vec3 v) {
+        return v - glm::vec3(float(int(v.x)), float(int(v.y)), float(int(v.z)));
+    }
+    /// Trilinear interpolation in the cell whose lowest corner is c.
+    float trilinear(const float* c, glm::vec3 f) const {
+        const std::ptrdiff_t sy = dims_.x, sz = std::ptrdiff_t(dims_.x) * dims_.y;
+        auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
+        const float c00 = lerp(c[0], c[1], f.x), c10 = lerp(c[sy], c[sy + 1], f.x);
+        const float c01 = lerp(c[sz], c[sz + 1], f.x);
+        const float c11 = lerp(c[sz + sy], c[sz + sy + 1], f.x);
+        return lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
+    }
     struct Weights {
         std::size_t idx[8];
         float w[8];
