@@ -83,44 +83,41 @@ float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, d
                                ds);
 }
 
-float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const {
-    // The sampler's gradient is per mm along the voxel axes; worldFromVoxelLinear_ is
-    // direction * diag(spacing), so dividing by the spacing first leaves the rotation alone.
+float CpuRayCaster::phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight,
+                          glm::vec3 toEye) const {
     // Single precision throughout, as the shader (phong.glsl).
-    const VolumeSampler& sampler = p_.sampler();
-    const glm::vec3 g = glm::mat3(p_.worldFromVoxelLinear()) *
-                        (sampler.gradient(voxel) / glm::vec3(sampler.spacing()));
-    return phongFromGradient(g, glm::vec3(toLight), glm::vec3(toEye));
+    const glm::vec3 g = frame.gradientToWorld * p_.sampler().gradient(voxel);
+    return phongFromGradient(g, toLight, toEye);
 }
 
-glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
-                              glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
-                              const TemplateEstimator* templates, const LightVolume* lightVolume,
-                              const FluenceSolver* fluence, TemplateStats& stats) const {
+glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world,
+                              glm::vec3 toEye, glm::vec3 albedo, int material, double rayT,
+                              TemplateStats& stats) const {
+    const RenderSettings& s = frame.settings;
     const Lighting& lighting = p_.lighting();
     glm::vec3 out = albedo * lighting.ambient;
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
         const Light& light = lighting.lights[li];
         glm::vec3 scattered = albedo;
-        switch (method) {
+        switch (s.method) {
             case Method::Unlit:
                 break;
             case Method::Phong:
-                scattered *= phong(voxel, light.toLight(world), toEye);
+                scattered *= phong(frame, voxel, glm::vec3(light.toLight(world)), toEye);
                 break;
             case Method::Shadow:
                 scattered *=
                     transmittanceToLight(world, light, s.shadowStepFactor * p_.referenceStepMm());
                 break;
             case Method::Templates:
-                scattered =
-                    templates->scatter(voxel, world, material, albedo, light, float(rayT), stats);
+                scattered = frame.templates->scatter(voxel, world, material, albedo, light,
+                                                     float(rayT), stats);
                 break;
             case Method::TemplatesCached:
-                scattered *= lightVolume->factor(voxel, int(li));
+                scattered *= frame.lightVolume->factor(voxel, int(li));
                 break;
             case Method::Fluence:
-                scattered *= fluence->sample(voxel, int(li));
+                scattered *= frame.fluence->sample(voxel, int(li));
                 break;
             case Method::PathTrace:
                 break;  // rejected in render()
@@ -133,10 +130,9 @@ glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, 
     return out;
 }
 
-CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, const RenderSettings& s,
-                                              const TemplateEstimator* templates,
-                                              const LightVolume* lightVolume,
-                                              const FluenceSolver* fluence) const {
+CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
+                                              const Frame& frame) const {
+    const RenderSettings& s = frame.settings;
     RayResult r{glm::vec4(0.0f), {}};
     const VolumeSampler& sampler = p_.sampler();
     const BlockGrid& blocks = p_.blocks();
@@ -149,12 +145,12 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     if (!clipRayToVolume(o, d, sampler.dims(), t0, t1)) return r;
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
     if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
-    const double ds = s.stepFactor * p_.referenceStepMm();
-    const bool tabulated = classification.tabulatedStepMm() == ds;
+    const double ds = frame.stepMm;
     const glm::ivec3 dims = sampler.dims();
     double blockExit = -kInf;  // where the ray leaves the block the last sample fell in
     bool blockVisible = true;
-    const glm::dvec3 toEye = -ray.direction;
+    const glm::vec3 toEye(-ray.direction);
+    std::uint64_t samples = 0, skipped = 0;  // r.stats at the end: no store per sample
 
     // Double accumulators: thousands of tiny steps must still give exp(-sigma_t L) to 1e-6.
     glm::dvec3 C(0.0);
@@ -176,7 +172,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
                 blockExit = blockExitT(blocks, o, d, block, t1);
             }
             if (!blockVisible) {
-                ++r.stats.skippedBlocks;
+                ++skipped;
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
                 if (blockExit > next) {
@@ -197,19 +193,19 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             continue;
         }
         const StepOptics optics = classification.lookupStep(sampler.scalar(pv));
-        ++r.stats.samples;
+        ++samples;
         if (optics.sigmaT > 0.0f) {
             // Whole steps take the table's opacity; the clipped first and last segments (and a
             // step the table was not made for) their own.
             const double len = b - a;
-            const double alpha = tabulated && std::abs(len - ds) <= kWholeStep * ds
+            const double alpha = frame.tabulated && std::abs(len - ds) <= kWholeStep * ds
                                      ? double(optics.alpha)
                                      : -std::expm1(-double(optics.sigmaT) * len);
             glm::vec3 c = optics.color;
             if (sampler.hasColor()) c *= sampler.color(pv);
             const glm::dvec3 world = ray.origin + tm * ray.direction;
-            const glm::vec3 scattered = shade(s.method, pv, world, toEye, c, optics.material, T, s,
-                                              templates, lightVolume, fluence, r.stats.templates);
+            const glm::vec3 scattered =
+                shade(frame, pv, world, toEye, c, optics.material, T, r.stats.templates);
             C += (T * alpha) * glm::dvec3(scattered);
             T *= 1.0 - alpha;
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
@@ -217,6 +213,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         a = b;
         next += ds;
     }
+    r.stats.samples = samples;
+    r.stats.skippedBlocks = skipped;
     r.rgba = glm::vec4(glm::vec3(C), float(1.0 - T));
     return r;
 }
@@ -264,6 +262,12 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
                         "' needs the solved fluence of these settings: prepare the scene first");
         }
     }
+    Frame frame{settings, est, lightVolume, fluence};
+    glm::dmat3 perSpacing(1.0);
+    for (int ax = 0; ax < 3; ++ax) perSpacing[ax][ax] = 1.0 / p_.sampler().spacing()[ax];
+    frame.gradientToWorld = glm::mat3(p_.worldFromVoxelLinear() * perSpacing);
+    frame.stepMm = settings.stepFactor * p_.referenceStepMm();
+    frame.tabulated = p_.classification().tabulatedStepMm() == frame.stepMm;
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];
@@ -271,9 +275,8 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
             for (int x = tx * kTileSize; x < std::min(width, (tx + 1) * kTileSize); ++x) {
                 const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
                 const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
-                const RayResult res = method.projection
-                                          ? castProjectionRay(ray, j, settings)
-                                          : castRay(ray, j, settings, est, lightVolume, fluence);
+                const RayResult res = method.projection ? castProjectionRay(ray, j, settings)
+                                                        : castRay(ray, j, frame);
                 image.at(x, y) = res.rgba;
                 st.samples += res.stats.samples;
                 st.skippedBlocks += res.stats.skippedBlocks;

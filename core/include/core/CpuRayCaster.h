@@ -40,18 +40,26 @@ private:
         glm::vec4 rgba;
         RayCastStats stats;
     };
-    RayResult castRay(const Ray& worldRay, float jitter, const RenderSettings& s,
-                      const TemplateEstimator* templates, const LightVolume* lightVolume,
-                      const FluenceSolver* fluence) const;
+    /// What every ray of one render() reads, gathered once per frame.
+    struct Frame {
+        const RenderSettings& settings;
+        const TemplateEstimator* templates = nullptr;
+        const LightVolume* lightVolume = nullptr;
+        const FluenceSolver* fluence = nullptr;
+        /// The sampler's gradient (per mm along the voxel axes) to world space:
+        /// worldFromVoxelLinear * diag(1 / spacing), which leaves the rotation alone.
+        glm::mat3 gradientToWorld{1.0f};
+        double stepMm = 0.0;     ///< the step ds
+        bool tabulated = false;  ///< the classification's step opacities are for stepMm
+    };
+    RayResult castRay(const Ray& worldRay, float jitter, const Frame& frame) const;
     /// Methods mip and minip (IntensityProjection.h).
     RayResult castProjectionRay(const Ray& worldRay, float jitter, const RenderSettings& s) const;
     /// Radiance scattered toward the eye per unit albedo-weighted opacity: albedo x ambient plus,
     /// per light, radiance x S x albedo (or the template estimate, which colours by itself).
-    glm::vec3 shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
-                    glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
-                    const TemplateEstimator* templates, const LightVolume* lightVolume,
-                    const FluenceSolver* fluence, TemplateStats& stats) const;
-    float phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const;
+    glm::vec3 shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world, glm::vec3 toEye,
+                    glm::vec3 albedo, int material, double rayT, TemplateStats& stats) const;
+    float phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight, glm::vec3 toEye) const;
 
     const PreparedScene& p_;
 };
