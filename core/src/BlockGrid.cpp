@@ -29,7 +29,7 @@ BlockGrid::BlockGrid(const VolumeSampler& volume, int blockSize) : blockSize_(bl
 std::vector<std::uint8_t> BlockGrid::visibility(const Classification& c) const {
     std::vector<std::uint8_t> v(ranges_.size());
     for (std::size_t i = 0; i < ranges_.size(); ++i) {
-        v[i] = c.maxSigmaT(ranges_[i].x, ranges_[i].y) > 0.0f ? 1 : 0;
+        v[i] = c.anyVisible(ranges_[i].x, ranges_[i].y) ? 1 : 0;
     }
     return v;
 }

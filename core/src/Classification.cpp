@@ -27,6 +27,10 @@ Classification::Classification(const TransferFunction& tf, const std::vector<Mat
         const Optics o = evaluate(lo + tableStep_ * i);
         table_[i] = {o.sigmaT, o.color, o.material, 0.0f};
     }
+    visibleBelow_.assign(kTableSize + 1, 0);
+    for (int i = 0; i < kTableSize; ++i) {
+        visibleBelow_[i + 1] = visibleBelow_[i] + (table_[i].sigmaT > 0.0f ? 1 : 0);
+    }
 }
 
 void Classification::tabulateStep(double dsMm) {
@@ -70,15 +74,27 @@ Optics Classification::evaluate(double s) const {
     return o;
 }
 
-float Classification::maxSigmaT(float lo, float hi) const {
-    if (table_.empty()) return 0.0f;
+void Classification::entryRange(float lo, float hi, int& first, int& last) const {
     auto toIndex = [&](float s) {
         float x = (s - lower_) * invStep_;
         if (x != x) x = 0.0f;
         return std::clamp(x, 0.0f, float(kTableSize - 1));
     };
-    const int a = int(std::floor(toIndex(lo)));
-    const int b = int(std::ceil(toIndex(hi)));
+    first = int(std::floor(toIndex(lo)));
+    last = int(std::ceil(toIndex(hi)));
+}
+
+bool Classification::anyVisible(float lo, float hi) const {
+    if (table_.empty()) return false;
+    int a, b;
+    entryRange(lo, hi, a, b);
+    return b >= a && visibleBelow_[std::size_t(b) + 1] > visibleBelow_[std::size_t(a)];
+}
+
+float Classification::maxSigmaT(float lo, float hi) const {
+    if (table_.empty()) return 0.0f;
+    int a, b;
+    entryRange(lo, hi, a, b);
     float m = 0.0f;
     for (int i = a; i <= b; ++i) m = std::max(m, table_[i].sigmaT);
     return m;

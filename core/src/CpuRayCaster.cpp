@@ -78,6 +78,22 @@ double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec
 
 }  // namespace
 
+struct CpuRayCaster::Frame {
+    const RenderSettings& settings;
+    const TemplateEstimator* templates = nullptr;
+    const LightVolume* lightVolume = nullptr;
+    const FluenceSolver* fluence = nullptr;
+    /// The sampler's gradient (per mm along the voxel axes) to world space:
+    /// worldFromVoxelLinear * diag(1 / spacing), which leaves the rotation alone.
+    glm::mat3 gradientToWorld{1.0f};
+    double stepMm = 0.0;     ///< the step ds
+    bool tabulated = false;  ///< the classification's step opacities are for stepMm
+    /// Every light is directional: radiance and direction are the same at every sample.
+    bool directionalOnly = false;
+    /// With directionalOnly: ambient + the lights' radiance, what `unlit` multiplies the albedo by.
+    glm::vec3 unlitGain{0.0f};
+};
+
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
     return shadowTransmittance(p_.sampler(), p_.classification(), p_.voxelFromWorld(), world, light,
                                ds);
@@ -94,6 +110,7 @@ glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 wo
                               glm::vec3 toEye, glm::vec3 albedo, int material, double rayT,
                               TemplateStats& stats) const {
     const RenderSettings& s = frame.settings;
+    if (s.method == Method::Unlit && frame.directionalOnly) return albedo * frame.unlitGain;
     const Lighting& lighting = p_.lighting();
     glm::vec3 out = albedo * lighting.ambient;
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
@@ -268,6 +285,12 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
     frame.gradientToWorld = glm::mat3(p_.worldFromVoxelLinear() * perSpacing);
     frame.stepMm = settings.stepFactor * p_.referenceStepMm();
     frame.tabulated = p_.classification().tabulatedStepMm() == frame.stepMm;
+    frame.directionalOnly = true;
+    frame.unlitGain = glm::vec3(p_.lighting().ambient);
+    for (const Light& light : p_.lighting().lights) {
+        frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
+        frame.unlitGain += light.radiance();
+    }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];

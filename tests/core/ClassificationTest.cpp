@@ -87,6 +87,37 @@ TEST(Classification, TableMatchesExactEvaluation) {
     EXPECT_GT(c.maxSigmaT(-1000.0f, 400.0f), 0.0f);
 }
 
+TEST(Classification, StepTableAndVisibilityAgreeWithTheExactForms) {
+    Material bone;
+    bone.lower = 300.0;
+    bone.upper = 1000.0;
+    bone.edge = 100.0;
+    bone.opacity = 0.9f;
+    TransferFunction tf;
+    tf.setOpacityPoints({{-1000.0, 0.0f}, {0.0, 1.0f}, {1000.0, 0.5f}});
+    Classification c(tf, {bone}, {-1000.0, 1000.0}, 1.0);
+    const double ds = 0.4;
+    c.tabulateStep(ds);
+    EXPECT_EQ(c.tabulatedStepMm(), ds);
+    double worst = 0.0;
+    for (double s = -1000.0; s <= 1000.0; s += 0.37) {
+        const StepOptics o = c.lookupStep(float(s));
+        EXPECT_EQ(o.sigmaT, c.lookup(float(s)).sigmaT);
+        worst = std::max(worst, std::abs(double(o.alpha) - (-std::expm1(-o.sigmaT * ds))));
+    }
+    // Interpolating 1 - exp(-sigma_t ds) between entries instead of sigma_t errs to second
+    // order in the entries' spacing (0.49 HU here; sigma_t moves < 0.05 per entry).
+    EXPECT_LT(worst, 1e-4);
+    // The constant-time visibility is maxSigmaT > 0 on every range, empty or not.
+    for (float lo = -1000.0f; lo <= 1000.0f; lo += 47.0f) {
+        for (float hi = lo; hi <= 1000.0f; hi += 61.0f) {
+            EXPECT_EQ(c.anyVisible(lo, hi), c.maxSigmaT(lo, hi) > 0.0f) << lo << " " << hi;
+        }
+    }
+    EXPECT_FALSE(c.anyVisible(-1000.0f, 150.0f));
+    EXPECT_TRUE(c.anyVisible(150.0f, 400.0f));
+}
+
 TEST(Classification, OverlappingMaterialsNormalizeAndPickTheDominantOne) {
     Material a, b;
     a.lower = 0.0;

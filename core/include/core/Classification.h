@@ -86,6 +86,9 @@ public:
     double tabulatedStepMm() const { return tabulatedStep_; }
     /// Largest σ_t the table takes for scalars in [lo, hi] (conservative: whole entries).
     float maxSigmaT(float lo, float hi) const;
+    /// Whether maxSigmaT(lo, hi) > 0, in constant time (a prefix count over the table): block
+    /// visibility after an edit no longer walks the table per block.
+    bool anyVisible(float lo, float hi) const;
 
     double referenceStepMm() const { return referenceStep_; }
     const std::vector<Material>& materials() const { return materials_; }
@@ -109,6 +112,10 @@ private:
     double tableStep_ = 1.0;
     double tabulatedStep_ = 0.0;
     std::vector<Entry> table_;
+    /// visibleBelow_[i]: entries before i with σ_t > 0 (kTableSize + 1 counts).
+    std::vector<int> visibleBelow_;
+    /// The whole entries a scalar range [lo, hi] touches.
+    void entryRange(float lo, float hi, int& first, int& last) const;
 };
 
 }  // namespace diaphane

@@ -40,18 +40,8 @@ private:
         glm::vec4 rgba;
         RayCastStats stats;
     };
-    /// What every ray of one render() reads, gathered once per frame.
-    struct Frame {
-        const RenderSettings& settings;
-        const TemplateEstimator* templates = nullptr;
-        const LightVolume* lightVolume = nullptr;
-        const FluenceSolver* fluence = nullptr;
-        /// The sampler's gradient (per mm along the voxel axes) to world space:
-        /// worldFromVoxelLinear * diag(1 / spacing), which leaves the rotation alone.
-        glm::mat3 gradientToWorld{1.0f};
-        double stepMm = 0.0;     ///< the step ds
-        bool tabulated = false;  ///< the classification's step opacities are for stepMm
-    };
+    /// What every ray of one render() reads, gathered once per frame (CpuRayCaster.cpp).
+    struct Frame;
     RayResult castRay(const Ray& worldRay, float jitter, const Frame& frame) const;
     /// Methods mip and minip (IntensityProjection.h).
     RayResult castProjectionRay(const Ray& worldRay, float jitter, const RenderSettings& s) const;
