@@ -46,14 +46,10 @@ public:
     Optics evaluate(double scalar) const;
     /// Table lookup with linear interpolation of σ_t and colour; nearest material.
     Optics lookup(float scalar) const {
-        float x = (scalar - lower_) * invStep_;
-        x = x < 0.0f ? 0.0f : (x > float(kTableSize - 1) ? float(kTableSize - 1) : x);
-        if (x != x) x = 0.0f;  // NaN voxels classify as the lowest scalar
-        const int i = int(x);
-        const int j = i + 1 < kTableSize ? i + 1 : i;
-        const float f = x - float(i);
-        const Entry& a = table_[i];
-        const Entry& b = table_[j];
+        const Place q = locate(scalar);
+        const Entry& a = table_[q.i];
+        const Entry& b = table_[q.j];
+        const float f = q.f;
         Optics o;
         o.sigmaT = a.sigmaT + f * (b.sigmaT - a.sigmaT);
         o.color = a.color + f * (b.color - a.color);
@@ -64,14 +60,10 @@ public:
     /// entries' exact 1 - exp(-σ_t ds) (no transcendental call per sample). Call only after
     /// tabulateStep().
     StepOptics lookupStep(float scalar) const {
-        float x = (scalar - lower_) * invStep_;
-        x = x < 0.0f ? 0.0f : (x > float(kTableSize - 1) ? float(kTableSize - 1) : x);
-        if (x != x) x = 0.0f;
-        const int i = int(x);
-        const int j = i + 1 < kTableSize ? i + 1 : i;
-        const float f = x - float(i);
-        const Entry& a = table_[i];
-        const Entry& b = table_[j];
+        const Place q = locate(scalar);
+        const Entry& a = table_[q.i];
+        const Entry& b = table_[q.j];
+        const float f = q.f;
         StepOptics o;
         o.sigmaT = a.sigmaT + f * (b.sigmaT - a.sigmaT);
         o.alpha = a.stepAlpha + f * (b.stepAlpha - a.stepAlpha);
@@ -98,6 +90,18 @@ public:
     static float sigmaTFromOpacity(float opacity, double referenceStepMm);
 
 private:
+    /// Where a scalar falls in the table: entries i and j (i + 1, clamped), fraction f between.
+    struct Place {
+        int i, j;
+        float f;
+    };
+    Place locate(float scalar) const {
+        float x = (scalar - lower_) * invStep_;
+        x = x < 0.0f ? 0.0f : (x > float(kTableSize - 1) ? float(kTableSize - 1) : x);
+        if (x != x) x = 0.0f;  // NaN voxels classify as the lowest scalar
+        const int i = int(x);
+        return {i, i + 1 < kTableSize ? i + 1 : i, x - float(i)};
+    }
     struct Entry {
         float sigmaT;
         glm::vec3 color;
