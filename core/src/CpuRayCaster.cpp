@@ -17,66 +17,126 @@ namespace {
 
 constexpr int kTileSize = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A segment this close to the step (relative) is a whole step: the table's opacity holds.
+constexpr double kWholeStep = 1e-9;
 
 float smoothstep(float a, float b, float x) {
     const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
 }
 
+// x^kPhongShininess by repeated squaring (the exponent is a power of two): exact up to rounding,
+// without pow()'s log and exp per sample.
+float specularPower(float x) {
+    static_assert(raycast::kPhongShininess == 32.0f, "specularPower squares five times");
+    for (int i = 0; i < 5; ++i) x *= x;
+    return x;
+}
+
+// Blinn-Phong S on a world-space gradient g (scalar units per mm), blended with 1 where the
+// gradient is weak; the normal faces the eye.
+float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye) {
+    const float mag = glm::length(g);
+    const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, mag);
+    if (w <= 0.0f) return 1.0f;
+    glm::vec3 n = -g / mag;
+    if (glm::dot(n, toEye) < 0.0f) n = -n;
+    const float diffuse = std::max(0.0f, glm::dot(n, toLight));
+    const glm::vec3 h = glm::normalize(toLight + toEye);
+    const float spec = specularPower(std::max(0.0f, glm::dot(n, h)));
+    const float s = raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec;
+    return (1.0f - w) + w * s;
+}
+
+// The block of the grid holding voxel-space point p (clamped to the grid).
+glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p) {
+    const int bs = blocks.blockSize();
+    const glm::ivec3 bdims = blocks.blockDims();
+    glm::ivec3 block;
+    for (int ax = 0; ax < 3; ++ax) {
+        const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
+        block[ax] = std::min(cell / bs, bdims[ax] - 1);
+    }
+    return block;
+}
+
+// Where the ray o + t d leaves `block` (t, at most tEnd); the grid's outer faces reach to
+// infinity, so clamped points stay in their edge block.
+double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec3 block,
+                  double tEnd) {
+    const int bs = blocks.blockSize();
+    const glm::ivec3 bdims = blocks.blockDims();
+    double tExit = tEnd;
+    for (int ax = 0; ax < 3; ++ax) {
+        if (d[ax] == 0.0) continue;
+        const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
+        const double hi = block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
+        const double face = d[ax] > 0.0 ? hi : lo;
+        if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
+    }
+    return tExit;
+}
+
 }  // namespace
+
+struct CpuRayCaster::Frame {
+    const RenderSettings& settings;
+    const TemplateEstimator* templates = nullptr;
+    const LightVolume* lightVolume = nullptr;
+    const FluenceSolver* fluence = nullptr;
+    /// The sampler's gradient (per mm along the voxel axes) to world space:
+    /// worldFromVoxelLinear * diag(1 / spacing), which leaves the rotation alone.
+    glm::mat3 gradientToWorld{1.0f};
+    double stepMm = 0.0;     ///< the step ds
+    bool tabulated = false;  ///< the classification's step opacities are for stepMm
+    /// Every light is directional: radiance and direction are the same at every sample.
+    bool directionalOnly = false;
+    /// With directionalOnly: ambient + the lights' radiance, what `unlit` multiplies the albedo by.
+    glm::vec3 unlitGain{0.0f};
+};
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
     return shadowTransmittance(p_.sampler(), p_.classification(), p_.voxelFromWorld(), world, light,
                                ds);
 }
 
-float CpuRayCaster::phong(glm::vec3 voxel, glm::dvec3 toLight, glm::dvec3 toEye) const {
-    // The sampler's gradient is per mm along the voxel axes; worldFromVoxelLinear_ is
-    // direction * diag(spacing), so dividing by the spacing first leaves the rotation alone.
-    const VolumeSampler& sampler = p_.sampler();
-    const glm::dvec3 g = p_.worldFromVoxelLinear() *
-                         (glm::dvec3(shadingGradient(sampler, p_.classification(), voxel)) /
-                          glm::dvec3(sampler.spacing()));
-    const double mag = glm::length(g);
-    const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, float(mag));
-    if (w <= 0.0f) return 1.0f;
-    glm::dvec3 n = -g / mag;
-    if (glm::dot(n, toEye) < 0.0) n = -n;
-    const double diffuse = std::max(0.0, glm::dot(n, toLight));
-    const glm::dvec3 h = glm::normalize(toLight + toEye);
-    const double spec = std::pow(std::max(0.0, glm::dot(n, h)), double(raycast::kPhongShininess));
-    const float s = float(raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec);
-    return (1.0f - w) + w * s;
+float CpuRayCaster::phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight,
+                          glm::vec3 toEye) const {
+    // Single precision throughout, as the shader (phong.glsl).
+    const glm::vec3 g =
+        frame.gradientToWorld * shadingGradient(p_.sampler(), p_.classification(), voxel);
+    return phongFromGradient(g, toLight, toEye);
 }
 
-glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, glm::dvec3 toEye,
-                              glm::vec3 albedo, int material, double rayT, const RenderSettings& s,
-                              const TemplateEstimator* templates, const LightVolume* lightVolume,
-                              const FluenceSolver* fluence, TemplateStats& stats) const {
+glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world,
+                              glm::vec3 toEye, glm::vec3 albedo, int material, double rayT,
+                              TemplateStats& stats) const {
+    const RenderSettings& s = frame.settings;
+    if (s.method == Method::Unlit && frame.directionalOnly) return albedo * frame.unlitGain;
     const Lighting& lighting = p_.lighting();
     glm::vec3 out = albedo * lighting.ambient;
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
         const Light& light = lighting.lights[li];
         glm::vec3 scattered = albedo;
-        switch (method) {
+        switch (s.method) {
             case Method::Unlit:
                 break;
             case Method::Phong:
-                scattered *= phong(voxel, light.toLight(world), toEye);
+                scattered *= phong(frame, voxel, glm::vec3(light.toLight(world)), toEye);
                 break;
             case Method::Shadow:
                 scattered *=
                     transmittanceToLight(world, light, s.shadowStepFactor * p_.referenceStepMm());
                 break;
             case Method::Templates:
-                scattered =
-                    templates->scatter(voxel, world, material, albedo, light, float(rayT), stats);
+                scattered = frame.templates->scatter(voxel, world, material, albedo, light,
+                                                     float(rayT), stats);
                 break;
             case Method::TemplatesCached:
-                scattered *= lightVolume->factor(voxel, int(li));
+                scattered *= frame.lightVolume->factor(voxel, int(li));
                 break;
             case Method::Fluence:
-                scattered *= fluence->sample(voxel, int(li));
+                scattered *= frame.fluence->sample(voxel, int(li));
                 break;
             case Method::PathTrace:
                 break;  // rejected in render()
@@ -89,14 +149,13 @@ glm::vec3 CpuRayCaster::shade(Method method, glm::vec3 voxel, glm::dvec3 world, 
     return out;
 }
 
-CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, const RenderSettings& s,
-                                              const TemplateEstimator* templates,
-                                              const LightVolume* lightVolume,
-                                              const FluenceSolver* fluence) const {
+CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
+                                              const Frame& frame) const {
+    const RenderSettings& s = frame.settings;
     RayResult r{glm::vec4(0.0f), {}};
     const VolumeSampler& sampler = p_.sampler();
     const BlockGrid& blocks = p_.blocks();
-    const std::vector<std::uint8_t>& blockVisible = p_.blockVisibility();
+    const std::vector<std::uint8_t>& blockVisibility = p_.blockVisibility();
     const Classification& classification = p_.classification();
     const CutMask* cut = p_.cutMask();
     const glm::dvec3 o = glm::dvec3(p_.voxelFromWorld() * glm::dvec4(ray.origin, 1.0));
@@ -105,11 +164,12 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     if (!clipRayToVolume(o, d, sampler.dims(), t0, t1)) return r;
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
     if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
-    const double ds = s.stepFactor * p_.referenceStepMm();
+    const double ds = frame.stepMm;
     const glm::ivec3 dims = sampler.dims();
-    const int bs = blocks.blockSize();
-    const glm::ivec3 bdims = blocks.blockDims();
-    const glm::dvec3 toEye = -ray.direction;
+    double blockExit = -kInf;  // where the ray leaves the block the last sample fell in
+    bool blockVisible = true;
+    const glm::vec3 toEye(-ray.direction);
+    std::uint64_t samples = 0, skipped = 0;  // r.stats at the end: no store per sample
 
     // Double accumulators: thousands of tiny steps must still give exp(-sigma_t L) to 1e-6.
     glm::dvec3 C(0.0);
@@ -126,28 +186,20 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         const double tm = 0.5 * (a + b);
         const glm::dvec3 p = o + tm * d;
         if (s.emptySpaceSkipping) {
-            glm::ivec3 block;
-            for (int ax = 0; ax < 3; ++ax) {
-                const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
-                block[ax] = std::min(cell / bs, bdims[ax] - 1);
+            // The block is looked up once per block the ray enters, not once per sample.
+            if (tm >= blockExit) {
+                const glm::ivec3 block = blockAt(blocks, dims, p);
+                blockVisible = blockVisibility[std::size_t(blocks.blockIndex(block))] != 0;
+                blockExit = blockExitT(blocks, o, d, block, t1);
             }
-            if (!blockVisible[std::size_t(blocks.blockIndex(block))]) {
-                double tExit = t1;
-                for (int ax = 0; ax < 3; ++ax) {
-                    if (d[ax] == 0.0) continue;
-                    const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
-                    const double hi =
-                        block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
-                    const double face = d[ax] > 0.0 ? hi : lo;
-                    if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
-                }
-                ++r.stats.skippedBlocks;
+            if (!blockVisible) {
+                ++skipped;
                 emptyFrom = -1.0;
                 denseSigma = 0.0;
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
-                if (tExit > next) {
-                    const double n = std::floor((tExit - next) / ds);
+                if (blockExit > next) {
+                    const double n = std::floor((blockExit - next) / ds);
                     a = next + n * ds;
                     next = a + ds;
                 } else {
@@ -165,11 +217,11 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             next += ds;
             continue;
         }
-        const Optics optics = opticsAt(sampler, classification, pv);
-        ++r.stats.samples;
+        const StepOptics optics = stepOpticsAt(sampler, classification, pv);
+        ++samples;
         // Composites [from, to] in `parts` parts, each classified and shaded at its midpoint.
         auto compositeParts = [&](double from, double to, int parts) {
-            r.stats.samples += std::uint64_t(parts);
+            samples += std::uint64_t(parts);
             for (int k = 0; k < parts; ++k) {
                 const double pa = from + (to - from) * k / parts;
                 const double pb = from + (to - from) * (k + 1) / parts;
@@ -182,8 +234,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
                 if (sampler.hasColor()) c *= sampler.color(q);
                 const glm::dvec3 world = ray.origin + pt * ray.direction;
                 const glm::vec3 scattered =
-                    shade(s.method, q, world, toEye, c, op.material, T, s, templates, lightVolume,
-                          fluence, r.stats.templates);
+                    shade(frame, q, world, toEye, c, op.material, T, r.stats.templates);
                 C += (T * -std::expm1(-x)) * glm::dvec3(scattered);
                 T *= std::exp(-x);
             }
@@ -200,16 +251,19 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
             if (parts > 1) {
                 compositeParts(back, b, parts);
             } else {
-                const double x = double(optics.sigmaT) * (b - a);
-                const double alpha = -std::expm1(-x);
+                // Whole steps take the table's opacity; the clipped first and last segments (and
+                // a step the table was not made for) their own.
+                const double len = b - a;
+                const double alpha = frame.tabulated && std::abs(len - ds) <= kWholeStep * ds
+                                         ? double(optics.alpha)
+                                         : -std::expm1(-double(optics.sigmaT) * len);
                 glm::vec3 c = optics.color;
                 if (sampler.hasColor()) c *= sampler.color(pv);
                 const glm::dvec3 world = ray.origin + tm * ray.direction;
                 const glm::vec3 scattered =
-                    shade(s.method, pv, world, toEye, c, optics.material, T, s, templates,
-                          lightVolume, fluence, r.stats.templates);
+                    shade(frame, pv, world, toEye, c, optics.material, T, r.stats.templates);
                 C += (T * alpha) * glm::dvec3(scattered);
-                T *= std::exp(-x);
+                T *= 1.0 - alpha;
             }
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
         } else {
@@ -223,6 +277,8 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         a = b;
         next += ds;
     }
+    r.stats.samples = samples;
+    r.stats.skippedBlocks = skipped;
     r.rgba = glm::vec4(glm::vec3(C), float(1.0 - T));
     return r;
 }
@@ -270,6 +326,18 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
                         "' needs the solved fluence of these settings: prepare the scene first");
         }
     }
+    Frame frame{settings, est, lightVolume, fluence};
+    glm::dmat3 perSpacing(1.0);
+    for (int ax = 0; ax < 3; ++ax) perSpacing[ax][ax] = 1.0 / p_.sampler().spacing()[ax];
+    frame.gradientToWorld = glm::mat3(p_.worldFromVoxelLinear() * perSpacing);
+    frame.stepMm = settings.stepFactor * p_.referenceStepMm();
+    frame.tabulated = p_.classification().tabulatedStepMm() == frame.stepMm;
+    frame.directionalOnly = true;
+    frame.unlitGain = glm::vec3(p_.lighting().ambient);
+    for (const Light& light : p_.lighting().lights) {
+        frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
+        frame.unlitGain += light.radiance();
+    }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];
@@ -277,9 +345,8 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
             for (int x = tx * kTileSize; x < std::min(width, (tx + 1) * kTileSize); ++x) {
                 const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
                 const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
-                const RayResult res = method.projection
-                                          ? castProjectionRay(ray, j, settings)
-                                          : castRay(ray, j, settings, est, lightVolume, fluence);
+                const RayResult res = method.projection ? castProjectionRay(ray, j, settings)
+                                                        : castRay(ray, j, frame);
                 image.at(x, y) = res.rgba;
                 st.samples += res.stats.samples;
                 st.skippedBlocks += res.stats.skippedBlocks;

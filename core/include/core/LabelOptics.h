@@ -10,6 +10,8 @@
 // indicator. Shading takes the gradient of the chosen label's indicator (a surface normal, scaled
 // by kLabelGradientScale so a sharp edge shades in full). label.glsl is the GPU twin.
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 #include "core/Classification.h"
@@ -36,6 +38,15 @@ glm::vec3 labelShadingGradient(const VolumeSampler& s, const Classification& c, 
 inline Optics opticsAt(const VolumeSampler& s, const Classification& c, glm::vec3 v) {
     if (!s.isLabelMap()) return c.lookup(s.scalar(v));
     return labelOpticsAt(s, c, v).optics;
+}
+
+/// opticsAt with the opacity of one tabulated step (Classification::lookupStep); a label map's
+/// blended optics get theirs computed for the same step.
+inline StepOptics stepOpticsAt(const VolumeSampler& s, const Classification& c, glm::vec3 v) {
+    if (!s.isLabelMap()) return c.lookupStep(s.scalar(v));
+    const Optics o = labelOpticsAt(s, c, v).optics;
+    const float alpha = -std::expm1(-o.sigmaT * float(c.tabulatedStepMm()));
+    return StepOptics{o.sigmaT, alpha, o.color, o.material};
 }
 
 /// The gradient shading reads, per mm along the voxel axes: the scalar gradient, or for a label
