@@ -128,6 +128,7 @@ if(TARGET diaphane_io)
         io/LabelTableTest.cpp
         io/ModalityInferenceTest.cpp
         io/ResearchFormatTest.cpp
+        io/SceneFramingTest.cpp
         io/SliceSpacingTest.cpp
         io/SliceStackTest.cpp
     )

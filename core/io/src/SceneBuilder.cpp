@@ -9,10 +9,12 @@
 namespace diaphane::io {
 namespace {
 
-// A volume whose extent along z is below this fraction of its smaller in-plane extent is a slab
-// (a few centimetres of chest): seen from the front it is a sliver, so the camera rises.
+// A volume whose extent along one world axis is below this fraction of its smaller other
+// extent is a slab (a few centimetres of chest, a handful of sagittal MR slices): seen edge-on
+// it is a sliver, so the camera turns toward its face by this angle: up for an axial slab, to
+// the patient's left for a sagittal one (a coronal slab already faces the front view).
 constexpr double kSlabRatio = 0.35;
-constexpr double kSlabElevationDeg = 40.0;
+constexpr double kSlabTurnDeg = 40.0;
 
 }  // namespace
 
@@ -22,7 +24,11 @@ void frameAndLight(Scene& scene) {
     scene.worldBounds(lo, hi);
     scene.camera = Camera{};
     const glm::dvec3 e = hi - lo;
-    if (e.z < kSlabRatio * std::min(e.x, e.y)) scene.camera.elevationDeg = kSlabElevationDeg;
+    if (e.z < kSlabRatio * std::min(e.x, e.y)) {
+        scene.camera.elevationDeg = kSlabTurnDeg;
+    } else if (e.x < kSlabRatio * std::min(e.y, e.z)) {
+        scene.camera.azimuthDeg = kSlabTurnDeg;
+    }
     scene.camera.frame(lo, hi);
     scene.lighting.lights = {keyLight(scene.camera)};
 }
