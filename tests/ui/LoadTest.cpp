@@ -57,6 +57,13 @@ protected:
         ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
         ASSERT_TRUE(test::waitForViewport(window_->viewport()));
     }
+    /// Opens a file as File > Open does and waits until it is loaded.
+    bool openAndWait(const QString& path) {
+        QSignalSpy loaded(window_->opener(), &OpenController::loaded);
+        window_->opener()->openPath(path);
+        return test::waitFor([&] { return loaded.count() > 0; });
+    }
+
     std::unique_ptr<MainWindow> window_;
 };
 
@@ -308,10 +315,7 @@ TEST_F(LoadTest, AVolumeWithoutOrientationSaysSoInTheDataPanel) {
     writeFile(nrrd, QByteArray("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\n"
                                "spacings: 1 1 2\nencoding: raw\n\n") +
                         voxels);
-    OpenController* opener = window_->opener();
-    QSignalSpy loaded(opener, &OpenController::loaded);
-    opener->openPath(nrrd);
-    ASSERT_TRUE(test::waitFor([&] { return loaded.count() > 0; }));
+    ASSERT_TRUE(openAndWait(nrrd));
     auto panelSaysSo = [&] {
         const QString panel = window_->dataInfoPanel()->text();
         EXPECT_TRUE(panel.contains(QStringLiteral("Orientation unknown"))) << panel.toStdString();
@@ -323,7 +327,7 @@ TEST_F(LoadTest, AVolumeWithoutOrientationSaysSoInTheDataPanel) {
     const QString project = QDir(dir).filePath(QStringLiteral("head.diaphane"));
     ASSERT_TRUE(projects->saveTo(project));
     QSignalSpy opened(projects, &ProjectController::opened);
-    opener->openDemo();
+    window_->opener()->openDemo();
     EXPECT_FALSE(window_->dataInfoPanel()->text().contains(QStringLiteral("Orientation unknown")));
     projects->openProject(project);
     ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
@@ -337,25 +341,17 @@ TEST_F(LoadTest, AVolumeWithoutOrientationSaysSoInTheDataPanel) {
 TEST_F(LoadTest, AnInferredModalityIsShownAndCanBeChanged) {
     const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-modality"));
     const QString nrrd = QDir(dir).filePath(QStringLiteral("scan.nrrd"));
-    {
-        QFile f(nrrd);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(
-            "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 2 2 2\n"
-            "encoding: raw\n\n");
-        QByteArray voxels(16 * 16 * 16, '\0');
-        for (int k = 0; k < 16; ++k)
-            for (int j = 0; j < 16; ++j)
-                for (int i = 0; i < 16; ++i) {
-                    const int r2 = (i - 8) * (i - 8) + (j - 8) * (j - 8) + (k - 8) * (k - 8);
-                    voxels[(k * 16 + j) * 16 + i] = char(r2 < 30 ? 120 + (i * 7 + j) % 60 : 3);
-                }
-        f.write(voxels);
-    }
-    OpenController* opener = window_->opener();
-    QSignalSpy loaded(opener, &OpenController::loaded);
-    opener->openPath(nrrd);
-    ASSERT_TRUE(test::waitFor([&] { return loaded.count() > 0; }));
+    QByteArray voxels(16 * 16 * 16, '\0');
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 16; ++i) {
+                const int r2 = (i - 8) * (i - 8) + (j - 8) * (j - 8) + (k - 8) * (k - 8);
+                voxels[(k * 16 + j) * 16 + i] = char(r2 < 30 ? 120 + (i * 7 + j) % 60 : 3);
+            }
+    writeFile(nrrd, QByteArray("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\n"
+                               "spacings: 2 2 2\nencoding: raw\n\n") +
+                        voxels);
+    ASSERT_TRUE(openAndWait(nrrd));
     SceneDocument* doc = window_->document();
     DataInfoPanel* panel = window_->dataInfoPanel();
     EXPECT_EQ(doc->info().modality, QStringLiteral("MR"));
@@ -389,7 +385,7 @@ TEST_F(LoadTest, AnInferredModalityIsShownAndCanBeChanged) {
     ASSERT_TRUE(projects->saveTo(project));
     EXPECT_EQ(projects->currentProject().data.modality, "PT");
     QSignalSpy opened(projects, &ProjectController::opened);
-    opener->openDemo();
+    window_->opener()->openDemo();
     EXPECT_FALSE(box->isVisibleTo(panel)) << "the demo's modality is not inferred";
     projects->openProject(project);
     ASSERT_TRUE(test::waitFor([&] { return opened.count() > 0; }));
@@ -407,30 +403,22 @@ TEST_F(LoadTest, MinipOnCtOffersTheLungWindowInsideTheBody) {
     const QString dir = QString::fromStdString(diaphane::test::makeTempDir("ui-minip"));
     const QString nrrd = QDir(dir).filePath(QStringLiteral("chest.nrrd"));
     constexpr int n = 24;
-    {
-        QFile f(nrrd);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(
-            "NRRD0004\ntype: int16\ndimension: 3\nsizes: 24 24 24\nspacings: 2 2 2\n"
-            "endian: little\nencoding: raw\n\n");
-        QByteArray voxels(n * n * n * 2, '\0');
-        for (int k = 0; k < n; ++k)
-            for (int j = 0; j < n; ++j)
-                for (int i = 0; i < n; ++i) {
-                    // Air around a body (40 HU) from i, j = 6 to 17 with a lung (-850) inside.
-                    const bool body = i >= 6 && i < 18 && j >= 6 && j < 18;
-                    const bool lung = i >= 9 && i < 15 && j >= 9 && j < 15;
-                    const qint16 hu = lung ? -850 : body ? 40 : -1000;
-                    const int at = 2 * ((k * n + j) * n + i);
-                    voxels[at] = char(hu & 0xff);
-                    voxels[at + 1] = char((hu >> 8) & 0xff);
-                }
-        f.write(voxels);
-    }
-    OpenController* opener = window_->opener();
-    QSignalSpy loaded(opener, &OpenController::loaded);
-    opener->openPath(nrrd);
-    ASSERT_TRUE(test::waitFor([&] { return loaded.count() > 0; }));
+    QByteArray voxels(n * n * n * 2, '\0');
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                // Air around a body (40 HU) from i, j = 6 to 17 with a lung (-850) inside.
+                const bool body = i >= 6 && i < 18 && j >= 6 && j < 18;
+                const bool lung = i >= 9 && i < 15 && j >= 9 && j < 15;
+                const qint16 hu = lung ? -850 : body ? 40 : -1000;
+                const int at = 2 * ((k * n + j) * n + i);
+                voxels[at] = char(hu & 0xff);
+                voxels[at + 1] = char((hu >> 8) & 0xff);
+            }
+    writeFile(nrrd, QByteArray("NRRD0004\ntype: int16\ndimension: 3\nsizes: 24 24 24\n"
+                               "spacings: 2 2 2\nendian: little\nencoding: raw\n\n") +
+                        voxels);
+    ASSERT_TRUE(openAndWait(nrrd));
     SceneDocument* doc = window_->document();
     ASSERT_EQ(doc->info().modality, QStringLiteral("CT"));
     MinipAdvisor* advisor = window_->minipAdvisor();
