@@ -181,6 +181,33 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
     double denseSigma = 0.0;  // sigma_t of the last segment if it was split into parts
     double next = t0 + double(jitter) * ds;
     if (next <= t0) next = t0 + ds;
+    // Shades the sample at voxel q (ray parameter t) and composites it with opacity alpha.
+    const auto composite = [&](glm::vec3 q, double t, glm::vec3 albedo, int material,
+                               double alpha) {
+        if (sampler.hasColor()) albedo *= sampler.color(q);
+        const glm::dvec3 world = ray.origin + t * ray.direction;
+        const glm::vec3 scattered =
+            shade(frame, q, world, toEye, albedo, material, T, r.stats.templates);
+        C += (T * alpha) * glm::dvec3(scattered);
+        T *= 1.0 - alpha;
+    };
+    // Composites [from, to] in `parts` parts, each classified and shaded at its midpoint.
+    const auto compositeParts = [&](double from, double to, int parts) {
+        samples += std::uint64_t(parts);
+        for (int k = 0; k < parts; ++k) {
+            const double pa = from + (to - from) * k / parts;
+            const double pb = from + (to - from) * (k + 1) / parts;
+            const double pt = 0.5 * (pa + pb);
+            const glm::vec3 q(o + pt * d);
+            const Optics op = opticsAt(sampler, classification, q);
+            if (!(op.sigmaT > 0.0f)) continue;
+            composite(q, pt, op.color, op.material, -std::expm1(-double(op.sigmaT) * (pb - pa)));
+        }
+    };
+    // Method fluence splits an optically thick segment into parts (fluenceParts), from the
+    // midpoint of an empty segment before it, and the near half of an empty segment after it:
+    // a surface in the half of a segment its midpoint misses is found by the parts.
+    const bool split = s.method == Method::Fluence;
     while (a < t1) {
         const double b = std::min(next, t1);
         const double tm = 0.5 * (a + b);
@@ -219,30 +246,6 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
         }
         const StepOptics optics = stepOpticsAt(sampler, classification, pv);
         ++samples;
-        // Composites [from, to] in `parts` parts, each classified and shaded at its midpoint.
-        auto compositeParts = [&](double from, double to, int parts) {
-            samples += std::uint64_t(parts);
-            for (int k = 0; k < parts; ++k) {
-                const double pa = from + (to - from) * k / parts;
-                const double pb = from + (to - from) * (k + 1) / parts;
-                const double pt = 0.5 * (pa + pb);
-                const glm::vec3 q(o + pt * d);
-                const Optics op = opticsAt(sampler, classification, q);
-                if (!(op.sigmaT > 0.0f)) continue;
-                const double x = double(op.sigmaT) * (pb - pa);
-                glm::vec3 c = op.color;
-                if (sampler.hasColor()) c *= sampler.color(q);
-                const glm::dvec3 world = ray.origin + pt * ray.direction;
-                const glm::vec3 scattered =
-                    shade(frame, q, world, toEye, c, op.material, T, r.stats.templates);
-                C += (T * -std::expm1(-x)) * glm::dvec3(scattered);
-                T *= std::exp(-x);
-            }
-        };
-        // Method fluence splits an optically thick segment into parts (fluenceParts), from the
-        // midpoint of an empty segment before it, and the near half of an empty segment after
-        // it: a surface in the half of a segment its midpoint misses is found by the parts.
-        const bool split = s.method == Method::Fluence;
         if (optics.sigmaT > 0.0f) {
             const double back = split && emptyFrom >= 0.0 ? emptyFrom : a;
             const int parts = split ? raycast::fluenceParts(double(optics.sigmaT) * (b - back)) : 1;
@@ -257,13 +260,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
                 const double alpha = frame.tabulated && std::abs(len - ds) <= kWholeStep * ds
                                          ? double(optics.alpha)
                                          : -std::expm1(-double(optics.sigmaT) * len);
-                glm::vec3 c = optics.color;
-                if (sampler.hasColor()) c *= sampler.color(pv);
-                const glm::dvec3 world = ray.origin + tm * ray.direction;
-                const glm::vec3 scattered =
-                    shade(frame, pv, world, toEye, c, optics.material, T, r.stats.templates);
-                C += (T * alpha) * glm::dvec3(scattered);
-                T *= 1.0 - alpha;
+                composite(pv, tm, optics.color, optics.material, alpha);
             }
             if (s.earlyRayTermination && T < raycast::kTerminationTransmittance) break;
         } else {
