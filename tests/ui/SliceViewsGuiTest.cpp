@@ -109,6 +109,20 @@ QPointF pixelOf(SliceView* v, glm::dvec3 world) {
     return {p.x, p.y};
 }
 
+// Picks the slice tool at `index` as the tool box does and drags it on the axial view from the
+// centre of voxel (1, 1) to that of voxel (7, 5).
+SliceView* dragToolOnAxial(MainWindow& window, int index) {
+    QComboBox* tool = window.sliceControls()->toolBox();
+    tool->setCurrentIndex(index);
+    emit tool->activated(index);
+    SliceView* axial = view(window, SliceOrientation::Axial);
+    const double z = axial->frame().position();
+    const QPoint a = pixelOf(axial, {worldOf({1, 1, 0}).x, worldOf({1, 1, 0}).y, z}).toPoint();
+    const QPoint b = pixelOf(axial, {worldOf({7, 5, 0}).x, worldOf({7, 5, 0}).y, z}).toPoint();
+    dragOn(axial, a, b);
+    return axial;
+}
+
 TEST(SliceViewsGui, LayoutsSwitchByShortcutAndToolBar) {
     if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
     auto window = test::showMainWindow(32, {}, true);
@@ -255,14 +269,7 @@ TEST(SliceViewsGui, ARulerDrawnWithTheMouseIsListedAndUndone) {
     auto window = syntheticCtFourUp();
     ASSERT_TRUE(window);
     QTest::qWait(50);
-    QComboBox* tool = window->sliceControls()->toolBox();
-    tool->setCurrentIndex(1);
-    emit tool->activated(1);  // ruler
-    SliceView* axial = view(*window, SliceOrientation::Axial);
-    const double z = axial->frame().position();
-    const QPoint a = pixelOf(axial, {worldOf({1, 1, 0}).x, worldOf({1, 1, 0}).y, z}).toPoint();
-    const QPoint b = pixelOf(axial, {worldOf({7, 5, 0}).x, worldOf({7, 5, 0}).y, z}).toPoint();
-    dragOn(axial, a, b);
+    SliceView* axial = dragToolOnAxial(*window, 1);  // ruler
     const Measurements& m = window->document()->measurements();
     ASSERT_EQ(m.rulers.size(), 1u);
     // 6 mm by 6 mm, within a pixel's size at each end.
@@ -279,14 +286,7 @@ TEST(SliceViewsGui, AnRoiDrawnWithTheMouseIsListedWithItsStatisticsAndDeleted) {
     auto window = syntheticCtFourUp();
     ASSERT_TRUE(window);
     QTest::qWait(50);
-    QComboBox* tool = window->sliceControls()->toolBox();
-    tool->setCurrentIndex(2);
-    emit tool->activated(2);  // rectangle ROI
-    SliceView* axial = view(*window, SliceOrientation::Axial);
-    const double z = axial->frame().position();
-    const QPoint a = pixelOf(axial, {worldOf({1, 1, 0}).x, worldOf({1, 1, 0}).y, z}).toPoint();
-    const QPoint b = pixelOf(axial, {worldOf({7, 5, 0}).x, worldOf({7, 5, 0}).y, z}).toPoint();
-    dragOn(axial, a, b);
+    SliceView* axial = dragToolOnAxial(*window, 2);  // rectangle ROI
     const Measurements& m = window->document()->measurements();
     ASSERT_EQ(m.rois.size(), 1u);
     EXPECT_EQ(m.rois[0].shape, RoiShape::Rectangle);
