@@ -4,6 +4,8 @@ add_library(diaphane_core STATIC
     src/AtomicFile.cpp
     src/AutoExposure.cpp
     src/BlockGrid.cpp
+    src/BrickCache.cpp
+    src/BrickedSampler.cpp
     src/Camera.cpp
     src/CellLayout.cpp
     src/Chandrasekhar.cpp
@@ -48,6 +50,7 @@ add_library(diaphane_core STATIC
     src/SliceGeometry.cpp
     src/SliceSampler.cpp
     src/SliceViewSettings.cpp
+    src/StreamedVolume.cpp
     src/SurfacePick.cpp
     src/ScatterTemplate.cpp
     src/TemplateEstimator.cpp

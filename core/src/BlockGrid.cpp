@@ -1,6 +1,7 @@
 #include "core/BlockGrid.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace diaphane {
 
@@ -25,6 +26,9 @@ BlockGrid::BlockGrid(const VolumeSampler& volume, int blockSize) : blockSize_(bl
                 ranges_[std::size_t(blockIndex(b))] = {mn, mx};
             }
 }
+
+BlockGrid::BlockGrid(int blockSize, glm::ivec3 blockDims, std::vector<glm::vec2> ranges)
+    : blockSize_(blockSize), blockDims_(blockDims), ranges_(std::move(ranges)) {}
 
 std::vector<std::uint8_t> BlockGrid::visibility(const Classification& c) const {
     std::vector<std::uint8_t> v(ranges_.size());

@@ -17,6 +17,8 @@ public:
 
     BlockGrid() = default;
     BlockGrid(const VolumeSampler& volume, int blockSize = kDefaultBlockSize);
+    /// Ranges known already (a brick store's, widened by the neighbours'), blockIndex order.
+    BlockGrid(int blockSize, glm::ivec3 blockDims, std::vector<glm::vec2> ranges);
 
     int blockSize() const { return blockSize_; }
     glm::ivec3 blockDims() const { return blockDims_; }
