@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "core/Check.h"
 #include "core/Error.h"
 #include "core/IntensityProjection.h"
 #include "core/LabelOptics.h"
@@ -79,6 +80,19 @@ double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec
 
 }  // namespace
 
+template <typename Sampler>
+struct CpuRayCaster::View {
+    const Sampler& sampler;
+    const BlockGrid& blocks;
+    const std::vector<std::uint8_t>& blockVisibility;
+    const Classification& classification;
+    const Lighting& lighting;
+    const CutMask* cut;
+    const glm::dmat4& voxelFromWorld;
+    const glm::dmat3& worldFromVoxelLinear;
+    double referenceStepMm;
+};
+
 struct CpuRayCaster::Frame {
     const RenderSettings& settings;
     const TemplateEstimator* templates = nullptr;
@@ -96,24 +110,29 @@ struct CpuRayCaster::Frame {
 };
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
-    return shadowTransmittance(p_.sampler(), p_.classification(), p_.voxelFromWorld(), world, light,
-                               ds);
+    DIAPHANE_CHECK(p_);
+    return shadowTransmittance(p_->sampler(), p_->classification(), p_->voxelFromWorld(), world,
+                               light, ds);
 }
 
-float CpuRayCaster::phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight,
-                          glm::vec3 toEye) const {
+template <typename Sampler>
+float CpuRayCaster::phong(const Frame& frame, const View<Sampler>& view, glm::vec3 voxel,
+                          glm::vec3 toLight, glm::vec3 toEye) const {
     // Single precision throughout, as the shader (phong.glsl).
     const glm::vec3 g =
-        frame.gradientToWorld * shadingGradient(p_.sampler(), p_.classification(), voxel);
+        frame.gradientToWorld * shadingGradient(view.sampler, view.classification, voxel);
     return phongFromGradient(g, toLight, toEye);
 }
 
-glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world,
-                              glm::vec3 toEye, glm::vec3 albedo, int material, double rayT,
-                              TemplateStats& stats) const {
+// The lighting methods other than unlit and phong read the prepared scene (a streamed frame
+// has none: StreamedVolume::frame refuses them).
+template <typename Sampler>
+glm::vec3 CpuRayCaster::shade(const Frame& frame, const View<Sampler>& view, glm::vec3 voxel,
+                              glm::dvec3 world, glm::vec3 toEye, glm::vec3 albedo, int material,
+                              double rayT, TemplateStats& stats) const {
     const RenderSettings& s = frame.settings;
     if (s.method == Method::Unlit && frame.directionalOnly) return albedo * frame.unlitGain;
-    const Lighting& lighting = p_.lighting();
+    const Lighting& lighting = view.lighting;
     glm::vec3 out = albedo * lighting.ambient;
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
         const Light& light = lighting.lights[li];
@@ -122,11 +141,11 @@ glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 wo
             case Method::Unlit:
                 break;
             case Method::Phong:
-                scattered *= phong(frame, voxel, glm::vec3(light.toLight(world)), toEye);
+                scattered *= phong(frame, view, voxel, glm::vec3(light.toLight(world)), toEye);
                 break;
             case Method::Shadow:
                 scattered *=
-                    transmittanceToLight(world, light, s.shadowStepFactor * p_.referenceStepMm());
+                    transmittanceToLight(world, light, s.shadowStepFactor * p_->referenceStepMm());
                 break;
             case Method::Templates:
                 scattered = frame.templates->scatter(voxel, world, material, albedo, light,
@@ -149,17 +168,18 @@ glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 wo
     return out;
 }
 
-CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
-                                              const Frame& frame) const {
+template <typename Sampler>
+CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, const Frame& frame,
+                                              const View<Sampler>& view) const {
     const RenderSettings& s = frame.settings;
     RayResult r{glm::vec4(0.0f), {}};
-    const VolumeSampler& sampler = p_.sampler();
-    const BlockGrid& blocks = p_.blocks();
-    const std::vector<std::uint8_t>& blockVisibility = p_.blockVisibility();
-    const Classification& classification = p_.classification();
-    const CutMask* cut = p_.cutMask();
-    const glm::dvec3 o = glm::dvec3(p_.voxelFromWorld() * glm::dvec4(ray.origin, 1.0));
-    const glm::dvec3 d = glm::dmat3(p_.voxelFromWorld()) * ray.direction;
+    const Sampler& sampler = view.sampler;
+    const BlockGrid& blocks = view.blocks;
+    const std::vector<std::uint8_t>& blockVisibility = view.blockVisibility;
+    const Classification& classification = view.classification;
+    const CutMask* cut = view.cut;
+    const glm::dvec3 o = glm::dvec3(view.voxelFromWorld * glm::dvec4(ray.origin, 1.0));
+    const glm::dvec3 d = glm::dmat3(view.voxelFromWorld) * ray.direction;
     double t0, t1;
     if (!clipRayToVolume(o, d, sampler.dims(), t0, t1)) return r;
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
@@ -187,7 +207,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
         if (sampler.hasColor()) albedo *= sampler.color(q);
         const glm::dvec3 world = ray.origin + t * ray.direction;
         const glm::vec3 scattered =
-            shade(frame, q, world, toEye, albedo, material, T, r.stats.templates);
+            shade(frame, view, q, world, toEye, albedo, material, T, r.stats.templates);
         C += (T * alpha) * glm::dvec3(scattered);
         T *= 1.0 - alpha;
     };
@@ -283,58 +303,30 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
 CpuRayCaster::RayResult CpuRayCaster::castProjectionRay(const Ray& ray, float jitter,
                                                         const RenderSettings& s) const {
     const bool maximum = s.method == Method::MaxIntensity;
-    const ProjectedSample sample = projectRay(p_, ray, s, jitter, maximum);
-    return {projectionColor(p_, sample), {}};
+    const ProjectedSample sample = projectRay(*p_, ray, s, jitter, maximum);
+    return {projectionColor(*p_, sample), {}};
 }
 
-Image CpuRayCaster::render(const Camera& camera, int width, int height,
-                           const RenderSettings& settings, RayCastStats* stats) const {
+template <typename Sampler>
+Image CpuRayCaster::renderView(const View<Sampler>& view, Frame& frame, const Camera& camera,
+                               int width, int height, RayCastStats* stats) const {
+    const RenderSettings& settings = frame.settings;
     const MethodInfo& method = methodInfo(settings.method);
-    if (!method.rayCast) {
-        throw Error("the CPU ray caster does not render method '" + std::string(method.name) + "'");
+    glm::dmat3 perSpacing(1.0);
+    for (int ax = 0; ax < 3; ++ax) perSpacing[ax][ax] = 1.0 / view.sampler.spacing()[ax];
+    frame.gradientToWorld = glm::mat3(view.worldFromVoxelLinear * perSpacing);
+    frame.stepMm = settings.stepFactor * view.referenceStepMm;
+    frame.tabulated = view.classification.tabulatedStepMm() == frame.stepMm;
+    frame.directionalOnly = true;
+    frame.unlitGain = glm::vec3(view.lighting.ambient);
+    for (const Light& light : view.lighting.lights) {
+        frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
+        frame.unlitGain += light.radiance();
     }
     Image image(width, height);
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     std::vector<RayCastStats> tileStats(std::size_t(tilesX) * tilesY);
-    // One snapshot of the templates for the whole frame.
-    const std::shared_ptr<const TemplateSet> templateSet = p_.templates();
-    std::optional<TemplateEstimator> estimator;
-    if (settings.method == Method::Templates) {
-        estimator.emplace(p_.sampler(), p_.classification(), *templateSet, p_.voxelFromWorld(),
-                          p_.referenceStepMm(), settings);
-    }
-    const TemplateEstimator* est = estimator ? &*estimator : nullptr;
-    // The finest light volume that is current: the coarse one while the fine one is built.
-    const LightVolume* lightVolume = nullptr;
-    if (method.needsLightVolume) {
-        lightVolume = p_.lightVolume(settings);
-        if (!lightVolume) {
-            throw Error("method '" + std::string(method.name) +
-                        "' needs the light volume of these settings: prepare the scene first");
-        }
-    }
-    // The same for the solved fluence.
-    const FluenceSolver* fluence = nullptr;
-    if (method.needsFluence) {
-        fluence = p_.fluence(settings);
-        if (!fluence) {
-            throw Error("method '" + std::string(method.name) +
-                        "' needs the solved fluence of these settings: prepare the scene first");
-        }
-    }
-    Frame frame{settings, est, lightVolume, fluence};
-    glm::dmat3 perSpacing(1.0);
-    for (int ax = 0; ax < 3; ++ax) perSpacing[ax][ax] = 1.0 / p_.sampler().spacing()[ax];
-    frame.gradientToWorld = glm::mat3(p_.worldFromVoxelLinear() * perSpacing);
-    frame.stepMm = settings.stepFactor * p_.referenceStepMm();
-    frame.tabulated = p_.classification().tabulatedStepMm() == frame.stepMm;
-    frame.directionalOnly = true;
-    frame.unlitGain = glm::vec3(p_.lighting().ambient);
-    for (const Light& light : p_.lighting().lights) {
-        frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
-        frame.unlitGain += light.radiance();
-    }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];
@@ -343,7 +335,7 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
                 const Ray ray = camera.rayThrough(x + 0.5, y + 0.5, width, height);
                 const float j = settings.jitter ? pixelJitter(x, y) : 0.5f;
                 const RayResult res = method.projection ? castProjectionRay(ray, j, settings)
-                                                        : castRay(ray, j, frame);
+                                                        : castRay(ray, j, frame, view);
                 image.at(x, y) = res.rgba;
                 st.samples += res.stats.samples;
                 st.skippedBlocks += res.stats.skippedBlocks;
@@ -360,6 +352,58 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
         }
     }
     return image;
+}
+
+Image CpuRayCaster::render(const Camera& camera, int width, int height,
+                           const RenderSettings& settings, RayCastStats* stats) const {
+    const MethodInfo& method = methodInfo(settings.method);
+    if (!method.rayCast) {
+        throw Error("the CPU ray caster does not render method '" + std::string(method.name) + "'");
+    }
+    if (streamed_) {
+        if (settings.method != Method::Unlit && settings.method != Method::Phong) {
+            throw Error("a streamed volume renders with methods unlit and phong, not '" +
+                        std::string(method.name) + "'");
+        }
+        const StreamedFrame& f = *streamed_;
+        const View<BrickedSampler> view{
+            f.sampler, f.blocks,         f.blockVisibility,      *f.classification, f.lighting,
+            nullptr,   f.voxelFromWorld, f.worldFromVoxelLinear, f.referenceStepMm};
+        Frame frame{settings};
+        return renderView(view, frame, camera, width, height, stats);
+    }
+    // One snapshot of the templates for the whole frame.
+    const std::shared_ptr<const TemplateSet> templateSet = p_->templates();
+    std::optional<TemplateEstimator> estimator;
+    if (settings.method == Method::Templates) {
+        estimator.emplace(p_->sampler(), p_->classification(), *templateSet, p_->voxelFromWorld(),
+                          p_->referenceStepMm(), settings);
+    }
+    const TemplateEstimator* est = estimator ? &*estimator : nullptr;
+    // The finest light volume that is current: the coarse one while the fine one is built.
+    const LightVolume* lightVolume = nullptr;
+    if (method.needsLightVolume) {
+        lightVolume = p_->lightVolume(settings);
+        if (!lightVolume) {
+            throw Error("method '" + std::string(method.name) +
+                        "' needs the light volume of these settings: prepare the scene first");
+        }
+    }
+    // The same for the solved fluence.
+    const FluenceSolver* fluence = nullptr;
+    if (method.needsFluence) {
+        fluence = p_->fluence(settings);
+        if (!fluence) {
+            throw Error("method '" + std::string(method.name) +
+                        "' needs the solved fluence of these settings: prepare the scene first");
+        }
+    }
+    const View<VolumeSampler> view{
+        p_->sampler(),        p_->blocks(),  p_->blockVisibility(), p_->classification(),
+        p_->lighting(),       p_->cutMask(), p_->voxelFromWorld(),  p_->worldFromVoxelLinear(),
+        p_->referenceStepMm()};
+    Frame frame{settings, est, lightVolume, fluence};
+    return renderView(view, frame, camera, width, height, stats);
 }
 
 }  // namespace diaphane
