@@ -138,7 +138,7 @@ if(TARGET diaphane_io)
     gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS io)
 
     # The brick store (issue 21): conversion, reads, pyramid, budget, damage, BDV files.
-    add_executable(store_tests io/StoreTest.cpp io/StoreTestUtil.cpp io/IoTestUtil.cpp)
+    add_executable(store_tests io/StoreTest.cpp io/StreamTest.cpp io/StoreTestUtil.cpp io/IoTestUtil.cpp)
     target_link_libraries(store_tests PRIVATE diaphane_io_internal diaphane_test_support
                           GTest::gtest_main ZLIB::ZLIB diaphane_warnings)
     # One label: gtest_discover_tests flattens a list of labels ("io;cli" gives only io).

@@ -16,6 +16,7 @@ add_library(diaphane_io STATIC
     src/BackgroundMask.cpp
     src/BrickCodec.cpp
     src/BrickStore.cpp
+    src/StoreBrickSource.cpp
     src/ByteSource.cpp
     src/DicomFile.cpp
     src/DicomFragments.cpp

@@ -375,33 +375,13 @@ TEST_F(Store, CancelledOrFailedConversionLeavesNoFileUnderTheFinalName) {
     EXPECT_EQ(filesStartingWith("out").size(), 3u);  // out.h5, out.xml, out.xdmf
 }
 
-// The file offset of a chunk, through HDF5.
-std::uint64_t chunkAddress(const std::string& file, const std::string& dataset, glm::ivec3 at) {
-    io::hdf5::Lock lock;
-    io::hdf5::Handle f = io::hdf5::file(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    io::hdf5::Handle d = io::hdf5::dataset(H5Dopen2(f.get(), dataset.c_str(), H5P_DEFAULT));
-    const hsize_t offset[3] = {hsize_t(at.z), hsize_t(at.y), hsize_t(at.x)};
-    unsigned mask;
-    haddr_t addr = HADDR_UNDEF;
-    hsize_t size = 0;
-    H5Dget_chunk_info_by_coord(d.get(), offset, &mask, &addr, &size);
-    return addr;
-}
-
 TEST_F(Store, DamagedStoresGiveErrorsNamingTheFileAndTheBrick) {
     const glm::ivec3 dims(32, 32, 16);
     writeNrrd(path("src.nrrd"), dims, ScalarType::UInt16, generatedVoxels(dims, ScalarType::UInt16),
               glm::dmat3(1.0), glm::dvec3(0.0));
     convert(path("src.nrrd"), path("s.h5"));
     // Overwrite the middle of brick (2, 1, 0)'s compressed bytes.
-    const std::uint64_t at = chunkAddress(path("s.h5"), "t00000/s00/0/cells", {16, 8, 0});
-    ASSERT_NE(at, HADDR_UNDEF);
-    {
-        std::fstream f(path("s.h5"), std::ios::in | std::ios::out | std::ios::binary);
-        f.seekp(std::streamoff(at + 20));
-        const char junk[40] = "garbage garbage garbage garbage garbage";
-        f.write(junk, sizeof junk);
-    }
+    ASSERT_TRUE(corruptChunk(path("s.h5"), 0, {16, 8, 0}));
     const auto store = io::BrickStore::open(path("s.h5"));
     std::vector<std::uint8_t> brick(store->brickBytes(0, {2, 1, 0}));
     try {

@@ -6,6 +6,11 @@
 #include <map>
 #include <sstream>
 
+#include <hdf5.h>
+
+#include <fstream>
+
+#include "Hdf5.h"
 #include "IoTestUtil.h"
 
 namespace diaphane::test {
@@ -181,6 +186,26 @@ std::vector<std::uint8_t> referenceHalf(const std::vector<std::uint8_t>& in, glm
                     }
                 }
     return out;
+}
+
+bool corruptChunk(const std::string& h5Path, int level, glm::ivec3 at) {
+    haddr_t addr = HADDR_UNDEF;
+    {
+        io::hdf5::Lock lock;
+        io::hdf5::Handle f = io::hdf5::file(H5Fopen(h5Path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+        const std::string dataset = "t00000/s00/" + std::to_string(level) + "/cells";
+        io::hdf5::Handle d = io::hdf5::dataset(H5Dopen2(f.get(), dataset.c_str(), H5P_DEFAULT));
+        const hsize_t offset[3] = {hsize_t(at.z), hsize_t(at.y), hsize_t(at.x)};
+        unsigned mask;
+        hsize_t size = 0;
+        H5Dget_chunk_info_by_coord(d.get(), offset, &mask, &addr, &size);
+    }
+    if (addr == HADDR_UNDEF) return false;
+    std::fstream f(h5Path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(std::streamoff(addr + 20));
+    const char junk[40] = "garbage garbage garbage garbage garbage";
+    f.write(junk, sizeof junk);
+    return bool(f);
 }
 
 }  // namespace diaphane::test

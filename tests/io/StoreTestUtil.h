@@ -30,4 +30,8 @@ std::vector<std::uint8_t> referenceHalf(const std::vector<std::uint8_t>& in, glm
                                         int channels, int esize, bool isSigned, bool labels,
                                         glm::ivec3& outDims);
 
+/// Overwrites 40 bytes inside the compressed chunk of setup 0 at a level's voxel `at` (a brick's
+/// first voxel) with junk; false when HDF5 does not know the chunk.
+bool corruptChunk(const std::string& h5Path, int level, glm::ivec3 at);
+
 }  // namespace diaphane::test
