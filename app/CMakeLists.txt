@@ -13,6 +13,7 @@ add_executable(diaphane-cli
     cli/PacsCommand.cpp
     cli/RenderCommand.cpp
     cli/SceneSource.cpp
+    cli/StreamedRender.cpp
     cli/StderrProgress.cpp
     cli/TemplatesCommand.cpp
     cli/main.cpp

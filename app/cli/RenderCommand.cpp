@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "SceneSource.h"
 #include "StderrProgress.h"
+#include "StreamedRender.h"
 #include "core/AutoExposure.h"
 #include "core/CpuRayCaster.h"
 #include "core/Error.h"
@@ -83,6 +84,8 @@ int runRender(const ArgList& argv) {
     valued.insert(kSceneValued.begin(), kSceneValued.end());
     flags.insert(kSceneFlags.begin(), kSceneFlags.end());
     valued.insert("project");
+    valued.insert(kStreamValued.begin(), kStreamValued.end());
+    flags.insert(kStreamFlags.begin(), kStreamFlags.end());
     const Args args(argv, valued, flags, 1);
 
     if (args.has("project")) return renderProject(args, valued, flags);
@@ -128,7 +131,8 @@ int runRender(const ArgList& argv) {
     }
     if (args.flag("no-global-shadow")) settings.lightVolume.globalShadow = false;
 
-    Scene scene = loadScene(args);
+    const std::optional<StreamPlan> stream = planStreaming(args);
+    Scene scene = loadScene(args, stream ? std::optional(stream->proxyBudgetBytes) : std::nullopt);
     for (Material& m : scene.materials) {
         m.templates.count = args.getInt("template-count", m.templates.count, 1, 64);
         m.templates.initialLights = args.getInt("initial-lights", m.templates.initialLights, 1, 64);
@@ -143,6 +147,7 @@ int runRender(const ArgList& argv) {
         glm::vec3(float(args.getDouble("ambient", scene.lighting.ambient.x, 0.0, 1e6)));
     scene.camera.orbit(args.getDouble("azimuth", 0.0, -3600.0, 3600.0),
                        args.getDouble("elevation", 0.0, -90.0, 90.0));
+    if (stream) return renderStreamed(*stream, args, scene, size, settings, tone, *out);
     if (args.flag("gpu") && renderOnGpu(scene, size, settings, tone, *out)) return 0;
     const auto start = std::chrono::steady_clock::now();
     StderrProgress progress;

@@ -48,7 +48,7 @@ io::LoadRequest loadRequest(const Args& args) {
     return r;
 }
 
-Scene loadScene(const Args& args) {
+Scene loadScene(const Args& args, std::optional<std::size_t> memoryBudgetBytes) {
     if (const auto phantom = args.get("phantom")) {
         if (!args.positional().empty()) {
             throw UsageError("give either --phantom or a PATH, not both");
@@ -58,7 +58,8 @@ Scene loadScene(const Args& args) {
         options.size = args.getInt("resolution", options.size, 4, 1024);
         return makePhantom(*phantom, options);
     }
-    const io::LoadRequest request = loadRequest(args);
+    io::LoadRequest request = loadRequest(args);
+    if (memoryBudgetBytes) request.memoryBudgetBytes = *memoryBudgetBytes;
     const io::LoadedVolume loaded = io::loadVolume(request);
 
     std::shared_ptr<const Volume> labels = loaded.labels;

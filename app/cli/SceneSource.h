@@ -3,6 +3,8 @@
 // [--resolution N]) or data on disk (PATH: a DICOM folder or file, a slice-stack folder, NRRD,
 // MetaImage, NIfTI), with --series UID, --spacing X,Y,Z, --labels FILE, --preset NAME.
 
+#include <cstddef>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -26,7 +28,8 @@ io::LoadRequest loadRequest(const Args& args);
 
 /// The scene to render: the phantom, or the volume at PATH with materials from its preset
 /// (or, with --labels, the label map with one material per label). Load warnings go to stderr.
-Scene loadScene(const Args& args);
+/// memoryBudgetBytes, when given, replaces --memory-budget (a streamed render's small proxy).
+Scene loadScene(const Args& args, std::optional<std::size_t> memoryBudgetBytes = {});
 
 /// A project file and the scene it describes (render/movie --project FILE): the phantom, or
 /// the data through export/ProjectVolume.h, as the application loads it. Load warnings go to

@@ -37,6 +37,8 @@ constexpr Usage kUsage[] = {
      "          pathtrace: [--spp N] [--seed S] [--max-depth D]\n"
      "  render  PATH --out FILE.png [--series UID] [--spacing X,Y,Z] [--labels FILE]\n"
      "          [--label-table FILE] [--preset NAME] [--mask-background] (see README)\n"
+     "  render  STORE.h5 --out FILE.png --budget-mib N [--stream-frames N] [--save-frames]\n"
+     "          [--frame-interval-ms MS]  streams a store larger than N MiB (unlit, phong)\n"
      "  render  --project FILE.diaphane --out FILE.png [--size WxH] [--threads N]\n"
      "          [--exposure E] [--tone-curve NAME]  override the project's\n"},
     {"movie",

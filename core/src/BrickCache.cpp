@@ -239,6 +239,12 @@ void BrickCache::waitIdle() const {
     done_.wait(lock, [&] { return !loading_ && (blocked_ || error_ || next_ >= queue_.size()); });
 }
 
+void BrickCache::waitIdleFor(double ms) const {
+    std::unique_lock lock(mutex_);
+    done_.wait_for(lock, std::chrono::duration<double, std::milli>(ms),
+                   [&] { return !loading_ && (blocked_ || error_ || next_ >= queue_.size()); });
+}
+
 void BrickCache::rethrowLoadError() const {
     std::lock_guard lock(mutex_);
     if (error_) std::rethrow_exception(error_);

@@ -84,6 +84,30 @@ TEST_F(StoreCli, ConvertWritesTheStoreAndInfoAndRenderOpenIt) {
     EXPECT_EQ(readBytes(path("a.png")), readBytes(path("b.png")));
 }
 
+TEST_F(StoreCli, RenderStreamsAStoreLargerThanTheBudget) {
+    // 3.4 MiB of floats through a 1 MiB budget: streamed, frames refining until converged.
+    const glm::ivec3 dims(96, 96, 96);
+    writeNrrd(path("s.nrrd"), dims, ScalarType::Int16, generatedVoxels(dims, ScalarType::Int16),
+              glm::dmat3(1.0), glm::dvec3(0.0));
+    ASSERT_EQ(
+        run("convert " + q("s.nrrd") + " --out " + q("s.h5") + " --brick 16 --quiet").exitCode, 0);
+    const CommandResult r = run("render " + q("s.h5") +
+                                " --budget-mib 1 --size 48x48 --save-frames --out " + q("s.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "streaming 96x96x96 int16")) << r.output;
+    EXPECT_TRUE(contains(r.output, "converged after")) << r.output;
+    EXPECT_TRUE(contains(r.output, "of the 1 MiB budget")) << r.output;
+    EXPECT_TRUE(fs::exists(path("s.png")));
+    EXPECT_TRUE(fs::exists(path("s-f000.png")));
+    // Within a budget it fits, the usual in-memory render.
+    const CommandResult m =
+        run("render " + q("s.h5") + " --budget-mib 16 --size 48x48 --out " + q("m.png"));
+    ASSERT_EQ(m.exitCode, 0) << m.output;
+    EXPECT_TRUE(contains(m.output, "fits the 16 MiB budget: rendering in memory")) << m.output;
+    ASSERT_EQ(run("render " + q("s.h5") + " --size 48x48 --out " + q("n.png")).exitCode, 0);
+    EXPECT_EQ(readBytes(path("m.png")), readBytes(path("n.png")));
+}
+
 TEST_F(StoreCli, ResidentMemoryStaysNearTheBudget) {
     // 64 MiB of voxels through a 4 MiB budget, in a process of its own.
     const glm::ivec3 dims(128, 128, 2048);

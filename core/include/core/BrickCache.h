@@ -12,6 +12,7 @@
 // the level and the brick) on the caller's thread.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -90,8 +91,9 @@ public:
     std::vector<std::pair<Key, std::shared_ptr<const Brick>>> snapshot() const;
     /// Whether the worker has loaded everything of the last request that fits.
     bool idle() const;
-    /// Blocks until idle() (tests, the CLI's converging frames).
+    /// Blocks until idle() (tests, the CLI's converging frames), or at most `ms` milliseconds.
     void waitIdle() const;
+    void waitIdleFor(double ms) const;
     /// Throws the Error of a brick that could not be loaded, if any.
     void rethrowLoadError() const;
     /// Called on the worker after each brick it loads (a viewer asks for a new frame).
