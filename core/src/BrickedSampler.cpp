@@ -4,6 +4,7 @@
 
 #include "core/Check.h"
 #include "core/Image.h"
+#include "core/VolumeSampler.h"
 
 namespace diaphane {
 namespace {
@@ -199,15 +200,8 @@ glm::vec3 BrickedSampler::gradient(glm::vec3 v) const {
         if (ok) return g;
     }
     // Central differences one level-0 voxel apart of the scalar at this sample's level.
-    glm::vec3 g(0.0f);
-    for (int a = 0; a < 3; ++a) {
-        if (dims_[a] < 2) continue;
-        glm::vec3 lo = v, hi = v;
-        lo[a] -= 1.0f;
-        hi[a] += 1.0f;
-        g[a] = (sampleScalar(level, hi) - sampleScalar(level, lo)) * invTwoSpacing_[a];
-    }
-    return g;
+    return VolumeSampler::centralDifferences([&](glm::vec3 p) { return sampleScalar(level, p); }, v,
+                                             dims_, invTwoSpacing_);
 }
 
 }  // namespace diaphane

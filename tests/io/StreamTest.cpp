@@ -58,12 +58,7 @@ protected:
         glm::dmat3 axes = v.direction();
         for (int a = 0; a < 3; ++a) axes[a] *= v.spacing()[a];
         writeNrrd(path("head.nrrd"), v.dims(), v.type(), bytes, axes, v.origin());
-        io::ConvertRequest r;
-        r.source.path = path("head.nrrd");
-        r.source.memoryBudgetBytes = std::size_t(4) << 20;
-        r.output = path("head.h5");
-        r.brick = 16;
-        io::convertToStore(r);
+        convert("head.nrrd", "head.h5");
         io::LoadRequest lr;
         lr.path = path("head.nrrd");
         scene_.volume = io::loadVolume(lr).volume;
@@ -71,6 +66,15 @@ protected:
         settings_.threads = 2;
     }
 
+    // A store with 16-voxel bricks.
+    void convert(const std::string& source, const std::string& store) const {
+        io::ConvertRequest r;
+        r.source.path = path(source);
+        r.source.memoryBudgetBytes = std::size_t(4) << 20;
+        r.output = path(store);
+        r.brick = 16;
+        io::convertToStore(r);
+    }
     Image inMemory(const Camera& camera, const RenderSettings& s) const {
         const PreparedScene prepared(scene_, s);
         return CpuRayCaster(prepared).render(camera, kImage, kImage, s);
@@ -191,12 +195,7 @@ TEST_P(Stream, EmptyBricksAreNeverRead) {
                 }
             }
     writeNrrd(path("ball.nrrd"), dims, type, voxels, glm::dmat3(1.0), glm::dvec3(0.0));
-    io::ConvertRequest r;
-    r.source.path = path("ball.nrrd");
-    r.source.memoryBudgetBytes = std::size_t(4) << 20;
-    r.output = path("ball.h5");
-    r.brick = 16;
-    io::convertToStore(r);
+    convert("ball.nrrd", "ball.h5");
     const float top = color ? 255.0f : 1000.0f;
     scene_.transferFunction.setOpacityPoints({{0.5 * top, 0.0f}, {top, 1.0f}});
     scene_.camera.frame(glm::dvec3(-0.5), glm::dvec3(95.5));

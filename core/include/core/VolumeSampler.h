@@ -54,13 +54,20 @@ public:
                     (trilinear(c + sy, f) - trilinear(c - sy, f)) * invTwoSpacing_.y,
                     (trilinear(c + sz, f) - trilinear(c - sz, f)) * invTwoSpacing_.z};
         }
+        return centralDifferences([&](glm::vec3 p) { return scalar(p); }, v, dims_, invTwoSpacing_);
+    }
+    /// Central differences of scalar(v) one voxel apart along each axis of a dims grid (axes
+    /// of one voxel have none), per mm: every sampler's gradient near the edges.
+    template <typename Scalar>
+    static glm::vec3 centralDifferences(Scalar&& scalar, glm::vec3 v, glm::ivec3 dims,
+                                        glm::vec3 invTwoSpacing) {
         glm::vec3 g(0.0f);
         for (int a = 0; a < 3; ++a) {
-            if (dims_[a] < 2) continue;
+            if (dims[a] < 2) continue;
             glm::vec3 lo = v, hi = v;
             lo[a] -= 1.0f;
             hi[a] += 1.0f;
-            g[a] = (scalar(hi) - scalar(lo)) * invTwoSpacing_[a];
+            g[a] = (scalar(hi) - scalar(lo)) * invTwoSpacing[a];
         }
         return g;
     }
