@@ -199,9 +199,16 @@ glm::vec3 BrickedSampler::gradient(glm::vec3 v) const {
         }
         if (ok) return g;
     }
-    // Central differences one level-0 voxel apart of the scalar at this sample's level.
-    return VolumeSampler::centralDifferences([&](glm::vec3 p) { return sampleScalar(level, p); }, v,
-                                             dims_, invTwoSpacing_);
+    if (level == 0) {
+        return VolumeSampler::centralDifferences([&](glm::vec3 p) { return sampleScalar(0, p); }, v,
+                                                 dims_, invTwoSpacing_);
+    }
+    // One voxel of this sample's level apart (closer, they would see its trilinear cells as
+    // facets: banded shading).
+    const glm::vec3 f(levels_[std::size_t(level)].grid.factor);
+    return VolumeSampler::centralDifferences(
+        [&](glm::vec3 p) { return sampleScalar(level, v + (p - v) * f); }, v, dims_,
+        invTwoSpacing_ / f);
 }
 
 }  // namespace diaphane
