@@ -13,6 +13,7 @@ target_compile_definitions(diaphane_test_support PUBLIC
 
 add_executable(core_tests
     core/AutoExposureTest.cpp
+    core/BrickCacheTest.cpp
     core/ChandrasekharTest.cpp
     core/ClassificationTest.cpp
     core/ClippingTest.cpp
