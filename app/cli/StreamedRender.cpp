@@ -68,7 +68,7 @@ std::optional<StreamPlan> planStreaming(const Args& args) {
     plan.proxyBudgetBytes = std::max<std::size_t>(budget / 16, std::size_t(1) << 20);
     std::fprintf(stderr,
                  "streaming %dx%dx%d %s (%.0f MiB as floats, %d levels, %dx%dx%d bricks) within "
-                 "a %.0f MiB budget\n",
+                 "a %.0f MiB budget; the scene (preset, framing) from a coarse level:\n",
                  l0.dims.x, l0.dims.y, l0.dims.z,
                  std::string(scalarTypeName(plan.source->type())).c_str(), mib(full),
                  plan.source->levelCount(), l0.brickSize.x, l0.brickSize.y, l0.brickSize.z,
