@@ -39,6 +39,7 @@ set(DIAPHANE_SHADER_FILES
     template_data.glsl
     templates.glsl
     tone_mapping.glsl
+    transmittance_sweep.comp
     volume.glsl
     work.glsl
 )
@@ -84,6 +85,7 @@ add_library(diaphane_render STATIC
     src/GpuClassification.cpp
     src/GpuCutMask.cpp
     src/GpuFluence.cpp
+    src/GpuTransmittanceSweep.cpp
     src/GpuLightVolume.cpp
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp

@@ -63,6 +63,7 @@ if(TARGET diaphane_render)
         render/GlTestSupport.cpp
         render/GpuFluenceTest.cpp
         render/GpuLightVolumeTest.cpp
+        render/GpuTransmittanceTest.cpp
         render/GpuVsCpuTest.cpp
         render/LifetimeTest.cpp
         render/PresentTest.cpp
@@ -71,7 +72,7 @@ if(TARGET diaphane_render)
         render/ShaderTest.cpp
         render/UploadTest.cpp
     )
-    target_link_libraries(render_tests PRIVATE diaphane_render diaphane_test_support
+    target_link_libraries(render_tests PRIVATE diaphane_render diaphane_io diaphane_test_support
                           GTest::gtest_main diaphane_warnings)
     target_compile_definitions(render_tests PRIVATE
         DIAPHANE_SHADER_DIR="${DIAPHANE_SHADER_DIR}"

@@ -3,8 +3,11 @@
 // NRRD files carried along, rendered on a headless EGL context (the device platform on NVIDIA,
 // Mesa's surfaceless one on llvmpipe). Writes one CSV row per volume, image size and method:
 // frame times (wall and GL_TIME_ELAPSED, median of N), and what a light change costs by stage
-// (prepare on the CPU, upload, the first frame). scripts/gpubench-bundle.sh builds the bundle.
+// (prepare on the CPU, upload, the first frame); and per volume the lighting stages the GPU
+// computes (the transmittance sweep, at the volume's cells and at 2 voxels per cell), timed on
+// the GPU next to the same stage on the CPU. scripts/gpubench-bundle.sh builds the bundle.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -17,9 +20,11 @@
 #include "core/Methods.h"
 #include "core/Phantoms.h"
 #include "core/PreparedScene.h"
+#include "core/TransmittanceSweep.h"
 #include "render/EglOffscreenContext.h"
 #include "render/GpuError.h"
 #include "render/GpuRayCaster.h"
+#include "render/GpuTransmittanceSweep.h"
 
 namespace {
 
@@ -36,6 +41,7 @@ struct Options {
     std::vector<int> imageSizes{512, 1024};
     std::vector<std::string> volumes;
     int frames = 10;
+    bool stagesOnly = false;
 };
 
 void usage(FILE* to) {
@@ -43,11 +49,12 @@ void usage(FILE* to) {
         to,
         "usage: diaphane-gpubench [--out FILE.csv] [--phantoms 256,512] "
         "[--images 512,1024]\n"
-        "                         [--frames N] [--volume FILE.nhdr]...\n"
+        "                         [--frames N] [--volume FILE.nhdr]... [--stages-only]\n"
         "  Renders every method the GPU renders (core/Methods.h) on a headless EGL\n"
         "  context and writes frame and light-change times per volume and image size.\n"
         "  --phantoms  sizes of the head phantom (voxels along its largest axis; 0: none)\n"
-        "  --volume    a raw little-endian NRRD (int16/uint16/uint8) to render as well\n");
+        "  --volume    a raw little-endian NRRD (int16/uint16/uint8) to render as well\n"
+        "  --stages-only  time only the lighting stages, GPU against CPU (no frames)\n");
 }
 
 std::vector<int> intList(const std::string& s) {
@@ -71,8 +78,66 @@ struct Row {
     double frameMs = 0, frameGpuMs = 0;
     double prepareMs = 0, lightVolumeMs = 0, uploadMs = 0, firstFrameMs = 0;
     std::uint64_t lightVolumeCells = 0;
+    double cpuMs = 0;  ///< stage rows: the same stage on the CPU (all cores)
     std::string note;
 };
+
+// The lighting stages on the GPU against the CPU, once per volume: rows with method
+// "stage:<name>/cells<N>", frame_ms the stage's wall time to glFinish, frame_gpu_ms its timer.
+void benchStages(const std::string& name, const Scene& scene, const Options& o,
+                 std::vector<Row>& rows) {
+    for (int cells : {1, 2}) {
+        Row r;
+        r.volume = name;
+        r.voxels = scene.volume->voxelCount();
+        r.method = "stage:transmittance-sweep/cells" + std::to_string(cells);
+        try {
+            RenderSettings s;
+            s.method = Method::Phong;
+            PreparedScene prepared;
+            prepared.prepare(scene, s);
+            const render::GpuVolume volume(prepared.volume(), prepared.blocks().blockSize());
+            render::GpuClassification classification;
+            classification.upload(prepared.classification(), prepared.volume().valueRange());
+            render::GpuSweepRequest request;
+            request.voxelFromWorld = prepared.voxelFromWorld();
+            request.light = scene.lighting.lights.at(0);
+            request.cellVoxels = cells;
+            request.referenceStepMm = prepared.referenceStepMm();
+            request.labelMap = prepared.sampler().isLabelMap();
+            const render::GlTexture target =
+                render::GpuTransmittanceSweep::allocate(volume.dims(), cells);
+            render::GpuPrograms programs;
+            render::GpuTransmittanceSweep sweep;
+            sweep.sweep(programs, volume, classification, request, target, true);  // warm-up
+            std::vector<double> wall, gpu, cpu;
+            for (int f = 0; f < std::max(1, o.frames / 3); ++f) {
+                const render::GpuSweepStats st =
+                    sweep.sweep(programs, volume, classification, request, target, true);
+                wall.push_back(st.wallMilliseconds);
+                gpu.push_back(st.gpuMilliseconds);
+                const auto t0 = Clock::now();
+                sweepTransmittance(prepared.sampler(), prepared.classification(),
+                                   prepared.voxelFromWorld(), request.light, cells,
+                                   prepared.referenceStepMm());
+                cpu.push_back(msSince(t0));
+            }
+            auto median = [](std::vector<double> v) {
+                std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+                return v[v.size() / 2];
+            };
+            r.frameMs = median(wall);
+            r.frameGpuMs = median(gpu);
+            r.cpuMs = median(cpu);
+        } catch (const std::exception& e) {
+            r.note = e.what();
+        }
+        std::fprintf(stderr, "%-14s %-36s gpu %8.2f ms (timer %8.2f), cpu %8.1f ms %s\n",
+                     name.c_str(), r.method.c_str(), r.frameMs, r.frameGpuMs, r.cpuMs,
+                     r.note.c_str());
+        rows.push_back(r);
+    }
+}
 
 // One scene: every GPU method at every image size.
 void benchScene(const std::string& name, const Scene& base, const Options& o,
@@ -152,6 +217,8 @@ int main(int argc, char** argv) {
             o.imageSizes = intList(value());
         } else if (a == "--frames") {
             o.frames = std::max(1, std::stoi(value()));
+        } else if (a == "--stages-only") {
+            o.stagesOnly = true;
         } else if (a == "--volume") {
             o.volumes.push_back(value());
         } else {
@@ -169,7 +236,8 @@ int main(int argc, char** argv) {
         std::vector<Row> rows;
         for (int n : o.phantomSizes) {
             const Scene scene = makePhantom("head", {false, n});
-            benchScene("head@" + std::to_string(n), scene, o, rows);
+            if (!o.stagesOnly) benchScene("head@" + std::to_string(n), scene, o, rows);
+            benchStages("head@" + std::to_string(n), scene, o, rows);
         }
         for (const std::string& path : o.volumes) {
             Scene scene = makePhantom("head", {false, 16});  // its light and materials
@@ -177,12 +245,13 @@ int main(int argc, char** argv) {
             glm::dvec3 lo, hi;
             scene.worldBounds(lo, hi);
             scene.camera.frame(lo, hi);
-            benchScene(scene.volume->description, scene, o, rows);
+            if (!o.stagesOnly) benchScene(scene.volume->description, scene, o, rows);
+            benchStages(scene.volume->description, scene, o, rows);
         }
         std::ofstream csv(o.out);
         csv << "device,platform,volume,voxels,image,method,frame_ms,frame_gpu_ms,"
                "light_prepare_ms,light_volume_ms,light_upload_ms,light_first_frame_ms,"
-               "light_volume_cells,note\n";
+               "light_volume_cells,cpu_ms,note\n";
         for (const Row& r : rows) {
             std::string note = r.note;
             for (char& c : note) {
@@ -191,7 +260,8 @@ int main(int argc, char** argv) {
             csv << '"' << context.description() << "\"," << context.platform() << ',' << r.volume
                 << ',' << r.voxels << ',' << r.image << ',' << r.method << ',' << r.frameMs << ','
                 << r.frameGpuMs << ',' << r.prepareMs << ',' << r.lightVolumeMs << ',' << r.uploadMs
-                << ',' << r.firstFrameMs << ',' << r.lightVolumeCells << ',' << note << '\n';
+                << ',' << r.firstFrameMs << ',' << r.lightVolumeCells << ',' << r.cpuMs << ',' << note
+                << '\n';
         }
         std::printf("%s\n", o.out.c_str());
         return 0;

@@ -17,6 +17,8 @@ const std::vector<GpuProgramSpec>& GpuPrograms::specs() {
             specs.push_back({name, {"fullscreen.vert", name + ".frag"}});
         }
         specs.push_back({"present", {"fullscreen.vert", "present.frag"}});
+        // The lighting stages computed on the GPU.
+        specs.push_back({"transmittance_sweep", {"transmittance_sweep.comp"}});
         return specs;
     }();
     return all;

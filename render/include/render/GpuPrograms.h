@@ -18,8 +18,8 @@ struct GpuProgramSpec {
 
 class GpuPrograms {
 public:
-    /// All programs: raycast_<method> for each method the table of methods gives the GPU, and
-    /// present.
+    /// All programs: raycast_<method> for each method the table of methods gives the GPU, present
+    /// and the lighting stages the GPU computes (transmittance_sweep).
     static const std::vector<GpuProgramSpec>& specs();
     /// The program's name for a ray-casting method ("raycast_phong", "raycast_templates_cached").
     static std::string raycastName(Method method);
