@@ -260,8 +260,8 @@ int main(int argc, char** argv) {
             csv << '"' << context.description() << "\"," << context.platform() << ',' << r.volume
                 << ',' << r.voxels << ',' << r.image << ',' << r.method << ',' << r.frameMs << ','
                 << r.frameGpuMs << ',' << r.prepareMs << ',' << r.lightVolumeMs << ',' << r.uploadMs
-                << ',' << r.firstFrameMs << ',' << r.lightVolumeCells << ',' << r.cpuMs << ',' << note
-                << '\n';
+                << ',' << r.firstFrameMs << ',' << r.lightVolumeCells << ',' << r.cpuMs << ','
+                << note << '\n';
         }
         std::printf("%s\n", o.out.c_str());
         return 0;

@@ -7,8 +7,8 @@
 
 #include "core/LabelOptics.h"
 #include "core/Parallel.h"
-#include "core/ShadowRay.h"
 #include "core/TemplateEstimator.h"
+#include "core/TransmittanceSweep.h"
 #include "core/WorkCounters.h"
 
 namespace diaphane {
@@ -119,82 +119,16 @@ bool LightVolume::buildTransmittance(const Classification& classification, const
                                      const LightVolumeControl& control) {
     transmittance_.clear();
     if (!options_.globalShadow) return true;
-    const int ds = options_.downsample;
-    const glm::dmat3 m(voxelFromWorld_);
+    // The same sweep as the fluence's uncollided part (and the GPU's, GpuTransmittanceSweep):
+    // slice by slice along a directional light, with light entering through the side faces;
+    // one shadow ray per cell toward a point light.
     for (const Light& light : lighting.lights) {
-        TransmittanceGrid grid(dims_, ds);
-        if (light.type == LightType::Point) {
-            parallelFor(dims_.z, 0, [&](int z) {
-                for (int y = 0; y < dims_.y; ++y)
-                    for (int x = 0; x < dims_.x; ++x) {
-                        const glm::dvec3 w = glm::dvec3(
-                            worldFromVoxel_ * glm::dvec4(glm::dvec3(cellCentre({x, y, z})), 1.0));
-                        grid.at({x, y, z}) = shadowTransmittance(
-                            sampler_, classification, voxelFromWorld_, w, light, referenceStep_);
-                    }
-            });
-            transmittance_.push_back(std::move(grid));
-            continue;
-        }
-        // Directional: sweep slice by slice from the light's side along the major axis; each
-        // cell continues the transmittance of the point one slice toward the light.
-        const glm::dvec3 dv = m * light.direction;  // voxel units per mm, toward the light
-        int axis = 0;
-        for (int a = 1; a < 3; ++a) {
-            if (std::abs(dv[a]) > std::abs(dv[axis])) axis = a;
-        }
-        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-        const double stepMm = double(ds) / std::abs(dv[axis]);
-        const int subSteps = 2 * ds;
-        const bool towardPlus = dv[axis] > 0.0;
-        for (int n = 0; n < dims_[axis]; ++n) {
-            if (control.cancelled()) return false;
-            const int s = towardPlus ? dims_[axis] - 1 - n : n;
-            parallelFor(dims_[w], 0, [&](int b) {
-                for (int a = 0; a < dims_[u]; ++a) {
-                    glm::ivec3 c;
-                    c[axis] = s;
-                    c[u] = a;
-                    c[w] = b;
-                    const glm::dvec3 p(cellCentre(c));
-                    double t0, t1;
-                    clipRayToVolume(p, dv, sampler_.dims(), t0, t1);
-                    const double len = std::min(stepMm, std::max(t1, 0.0));
-                    double tau = 0.0;
-                    for (int k = 0; k < subSteps; ++k) {
-                        const glm::vec3 q(p + ((k + 0.5) / subSteps * len) * dv);
-                        tau += opticsAt(sampler_, classification, q).sigmaT * (len / subSteps);
-                    }
-                    double upstream = 1.0;
-                    if (t1 > stepMm && n > 0) {
-                        // Bilinear in the previous slice at the point one slice toward the light.
-                        const glm::dvec3 q = p + stepMm * dv;
-                        glm::ivec3 lo = c, hi = c;
-                        lo[axis] = hi[axis] = towardPlus ? s + 1 : s - 1;
-                        double f[2];
-                        const int other[2] = {u, w};
-                        for (int k = 0; k < 2; ++k) {
-                            const int ax = other[k];
-                            const double x = std::clamp((q[ax] - 0.5 * (ds - 1)) / ds, 0.0,
-                                                        double(dims_[ax] - 1));
-                            lo[ax] = std::min(int(x), dims_[ax] - 1);
-                            hi[ax] = std::min(lo[ax] + 1, dims_[ax] - 1);
-                            f[k] = x - lo[ax];
-                        }
-                        glm::ivec3 c01 = lo, c10 = lo;
-                        c01[w] = hi[w];
-                        c10[u] = hi[u];
-                        upstream = (1 - f[0]) * (1 - f[1]) * grid.at(lo) +
-                                   f[0] * (1 - f[1]) * grid.at(c10) +
-                                   (1 - f[0]) * f[1] * grid.at(c01) + f[0] * f[1] * grid.at(hi);
-                    }
-                    grid.at(c) = float(upstream * std::exp(-tau));
-                }
-            });
-        }
-        transmittance_.push_back(std::move(grid));
+        transmittance_.push_back(sweepTransmittance(sampler_, classification, voxelFromWorld_,
+                                                    light, options_.downsample, referenceStep_, 0,
+                                                    control.cancel));
+        if (control.cancelled()) return false;
     }
-    return !control.cancelled();
+    return true;
 }
 
 std::uint64_t LightVolume::evaluate(const Classification& classification,

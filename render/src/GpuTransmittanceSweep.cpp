@@ -44,8 +44,8 @@ GpuSweepStats GpuTransmittanceSweep::sweep(GpuPrograms& programs, const GpuVolum
                        "; the sweep needs R32F " + std::to_string(dims.x) + "x" +
                        std::to_string(dims.y) + "x" + std::to_string(dims.z));
     }
-    const GlProgram& program = programs.get(
-        "transmittance_sweep", request.labelMap ? GpuPrograms::kLabelMapDefines : "");
+    const GlProgram& program =
+        programs.get("transmittance_sweep", request.labelMap ? GpuPrograms::kLabelMapDefines : "");
     const GLuint id = program.id();
     glUseProgram(id);
     volume.bind();

@@ -88,10 +88,11 @@ protected:
         const Difference d = compare(gpu, cpu);
         double lowest = 1.0;
         for (float t : cpu.values()) lowest = std::min(lowest, double(t));
-        std::printf("%-28s cells %dx%dx%d: RMSE %.2e, max %.2e, lowest T %.3f, %d dispatches, "
-                    "GPU %.1f ms, wall %.1f ms\n",
-                    name.c_str(), cpu.dims().x, cpu.dims().y, cpu.dims().z, d.rmse, d.max, lowest,
-                    stats.dispatches, stats.gpuMilliseconds, stats.wallMilliseconds);
+        std::printf(
+            "%-28s cells %dx%dx%d: RMSE %.2e, max %.2e, lowest T %.3f, %d dispatches, "
+            "GPU %.1f ms, wall %.1f ms\n",
+            name.c_str(), cpu.dims().x, cpu.dims().y, cpu.dims().z, d.rmse, d.max, lowest,
+            stats.dispatches, stats.gpuMilliseconds, stats.wallMilliseconds);
         EXPECT_LT(d.rmse, kRmse) << name;
         EXPECT_LT(d.max, kMax) << name;
         EXPECT_LT(lowest, 0.5) << name << ": the light must be shadowed somewhere";
@@ -117,8 +118,8 @@ TEST_F(GpuTransmittance, MatchesTheCpuSweepOnThePhantoms) {
             const std::string base = std::string(phantom) + (color ? "-color" : "-scalar");
             // The scene's own light, then each axis both ways and an oblique light.
             check(base + "-scene", holder, holder.prepared().lighting().lights.at(0), 1);
-            const glm::dvec3 axes[] = {{1, 0.2, 0.1}, {-1, 0.3, -0.2}, {0.1, 1, 0.3},
-                                       {0.2, -1, 0.1}, {0.3, 0.1, 1}, {-0.2, 0.2, -1},
+            const glm::dvec3 axes[] = {{1, 0.2, 0.1},   {-1, 0.3, -0.2}, {0.1, 1, 0.3},
+                                       {0.2, -1, 0.1},  {0.3, 0.1, 1},   {-0.2, 0.2, -1},
                                        {0.6, 0.7, -0.5}};
             for (int i = 0; i < 7; ++i) {
                 check(base + "-dir" + std::to_string(i), holder, directional(axes[i]), 1);
