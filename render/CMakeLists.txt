@@ -17,6 +17,7 @@ set(DIAPHANE_SHADER_FILES
     fullscreen.vert
     label.glsl
     light_volume.glsl
+    light_volume_build.comp
     lights.glsl
     phong.glsl
     present.frag
@@ -86,6 +87,7 @@ add_library(diaphane_render STATIC
     src/GpuCutMask.cpp
     src/GpuFluence.cpp
     src/GpuTransmittanceSweep.cpp
+    src/ShaderBlocks.cpp
     src/GpuLightVolume.cpp
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp

@@ -62,6 +62,7 @@ if(TARGET diaphane_render)
         render/ErrorTest.cpp
         render/GlTestSupport.cpp
         render/GpuFluenceTest.cpp
+        render/GpuLightVolumeBuildTest.cpp
         render/GpuLightVolumeTest.cpp
         render/GpuTransmittanceTest.cpp
         render/GpuVsCpuTest.cpp

@@ -19,6 +19,7 @@ const std::vector<GpuProgramSpec>& GpuPrograms::specs() {
         specs.push_back({"present", {"fullscreen.vert", "present.frag"}});
         // The lighting stages computed on the GPU.
         specs.push_back({"transmittance_sweep", {"transmittance_sweep.comp"}});
+        specs.push_back({"light_volume_build", {"light_volume_build.comp"}});
         return specs;
     }();
     return all;

@@ -181,16 +181,7 @@ struct GpuRayCaster::Impl {
             throw Error("the GPU renderer takes at most " + std::to_string(kMaxLights) +
                         " lights; the scene has " + std::to_string(lighting.lights.size()));
         }
-        LightingBlock block;
-        block.ambient = glm::vec4(lighting.ambient, 0.0f);
-        block.lightCount = glm::ivec4(int(lighting.lights.size()), 0, 0, 0);
-        for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
-            const Light& l = lighting.lights[i];
-            const bool point = l.type == LightType::Point;
-            block.lights[i].direction = glm::vec4(glm::vec3(l.direction), point ? 1.0f : 0.0f);
-            block.lights[i].position = glm::vec4(glm::vec3(l.position), 1.0f);
-            block.lights[i].radiance = glm::vec4(l.radiance(), 0.0f);
-        }
+        const LightingBlock block = lightingBlock(lighting);
         lightingUniforms.update(0, sizeof block, &block);
         ++uploads.lightingUploads;
         haveLighting = true;

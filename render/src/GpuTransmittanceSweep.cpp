@@ -67,10 +67,9 @@ GpuSweepStats GpuTransmittanceSweep::sweep(GpuPrograms& programs, const GpuVolum
     const Light& light = request.light;
     if (light.type == LightType::Point) {
         // transmittanceToLight reads light 0 of the lighting block.
-        LightingBlock block;
-        block.lightCount = glm::ivec4(1, 0, 0, 0);
-        block.lights[0].direction = glm::vec4(glm::vec3(light.direction), 1.0f);
-        block.lights[0].position = glm::vec4(glm::vec3(light.position), 1.0f);
+        Lighting one;
+        one.lights = {light};
+        const LightingBlock block = lightingBlock(one);
         if (!lighting_) lighting_ = GlBuffer::create(sizeof block, nullptr, "the sweep's light");
         lighting_.update(0, sizeof block, &block);
         glBindBufferBase(GL_UNIFORM_BUFFER, binding::kLightingBlock, lighting_.id());

@@ -4,7 +4,8 @@
 // line) and coloured by the albedo where it lies; photons in another material moved by the
 // refractive-index ratio and reweighted by the opacity ratio, or mirrored under total internal
 // reflection; early photon termination by energy x ray transmittance; the multiple-scattering
-// gain of the sample's albedo.
+// gain of the sample's albedo. With DIAPHANE_SHADOW_GRID (the light volume's global shadow) the
+// transmittance grid toward the light weighs each photon instead of the occlusion march.
 #include "chandrasekhar.glsl"
 #include "classification.glsl"
 #include "label.glsl"
@@ -13,6 +14,11 @@
 #include "template_data.glsl"
 #include "volume.glsl"
 #include "work.glsl"
+
+#ifdef DIAPHANE_SHADOW_GRID
+// The light volume's global shadow (light_volume_build.comp): TransmittanceGrid::sample.
+float shadowGridAt(vec3 voxel);
+#endif
 
 struct Lookup {
     float sigmaT;
@@ -114,13 +120,19 @@ bool estimateOne(GpuTemplate tmpl, Frame f, float rayT, out vec3 estimate) {
             crossBoundary(f.voxel, f.material, at.material, d, lengthMm, energy);
             at = lookup(f.voxel + d);
         }
+#ifdef DIAPHANE_SHADOW_GRID
+        const float v = shadowGridAt(f.voxel + d);  // global: transmittance to the light
+#else
+        // Occlusion at the photon and, for the thin-part test, further along the same line.
         float tau = at.sigmaT * lengthMm;
         for (int j = 2; j <= steps && tau < kTemplateMaxOpticalDepth; ++j) {
             tau += lookup(f.voxel + float(j) * d).sigmaT * lengthMm;
             spend(1);
         }
+        const float v = exp(-tau);
+#endif
         const vec3 c = at.sigmaT > 0.0 ? albedoAt(f.voxel + d) : f.albedo;
-        num += (energy * exp(-tau)) * c;
+        num += (energy * v) * c;
         den += energy;
     }
     if (!(den > 0.0)) return false;

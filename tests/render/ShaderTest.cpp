@@ -13,6 +13,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "GlTestSupport.h"
 #include "core/Classification.h"
@@ -144,17 +145,21 @@ class ShadersOnContext : public test::GlTest {};
 TEST_F(ShadersOnContext, EveryProgramCompilesAndLinks) {
     GlDebugLog log;
     for (const GpuProgramSpec& spec : GpuPrograms::specs()) {
-        // Ray-casting programs also in their label-map variant (label.glsl).
-        const bool raycast = spec.name.rfind("raycast_", 0) == 0;
-        for (const std::string defines :
-             {std::string(), std::string(GpuPrograms::kLabelMapDefines)}) {
-            if (!raycast && !defines.empty()) continue;
+        // Every program but present also in its label-map variant (label.glsl), and the light
+        // volume's build with the global shadow's grid, alone and for a label map.
+        std::vector<std::string> variants{std::string()};
+        if (spec.name != "present") variants.emplace_back(GpuPrograms::kLabelMapDefines);
+        if (spec.name == "light_volume_build") {
+            variants.emplace_back(GpuPrograms::kShadowGridDefines);
+            variants.push_back(std::string(GpuPrograms::kLabelMapDefines) +
+                               GpuPrograms::kShadowGridDefines);
+        }
+        for (const std::string& defines : variants) {
             try {
                 const GlProgram p = GlProgram::fromFiles(spec.stageFiles, defines);
-                EXPECT_TRUE(p) << spec.name << (defines.empty() ? "" : " (label map)");
+                EXPECT_TRUE(p) << spec.name << " " << defines;
             } catch (const GpuError& e) {
-                ADD_FAILURE() << spec.name << (defines.empty() ? "" : " (label map)") << ": "
-                              << e.what();
+                ADD_FAILURE() << spec.name << " " << defines << ": " << e.what();
             }
         }
     }

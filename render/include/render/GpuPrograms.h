@@ -19,7 +19,7 @@ struct GpuProgramSpec {
 class GpuPrograms {
 public:
     /// All programs: raycast_<method> for each method the table of methods gives the GPU, present
-    /// and the lighting stages the GPU computes (transmittance_sweep).
+    /// and the lighting stages the GPU computes (transmittance_sweep, light_volume_build).
     static const std::vector<GpuProgramSpec>& specs();
     /// The program's name for a ray-casting method ("raycast_phong", "raycast_templates_cached").
     static std::string raycastName(Method method);
@@ -29,6 +29,8 @@ public:
     const GlProgram& get(const std::string& name, const std::string& defines = {});
     /// The defines of the programs that render a label map (label.glsl).
     static constexpr const char* kLabelMapDefines = "#define DIAPHANE_LABEL_MAP 1\n";
+    /// light_volume_build with global shadow: photons weighed by the transmittance grid.
+    static constexpr const char* kShadowGridDefines = "#define DIAPHANE_SHADOW_GRID 1\n";
     void clear() { programs_.clear(); }
 
 private:

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
+#include "core/Light.h"
 #include "core/SharedConstants.h"
 
 namespace diaphane::render {
@@ -41,6 +42,9 @@ inline constexpr int kLightVolume = 6;
 /// kFluenceCollided + i (the light volume's units: a program reads one or the other).
 inline constexpr int kFluenceTransmittance = 6;
 inline constexpr int kFluenceCollided = kFluenceTransmittance + kMaxLights;
+/// light_volume_build.comp: the transmittance grid that weighs the photons (global shadow).
+inline constexpr int kShadowGrid = kFluenceCollided + kMaxLights;
+static_assert(kShadowGrid == 22, "light_volume_build.comp declares binding = 22");
 // Image units: the compute passes' grids, the ray state kept between passes.
 inline constexpr int kRayColorImage = 2;
 inline constexpr int kRayCursorImage = 3;
@@ -131,5 +135,8 @@ static_assert(sizeof(VolumeBlock) == 3 * 64 + 4 * 16);
 static_assert(sizeof(TemplateBlock) == (2 + kTemplateRotations) * 16);
 static_assert(sizeof(GpuMaterialEntry) == 32 && sizeof(GpuTemplateEntry) == 16);
 static_assert(sizeof(LightingBlock) == 2 * 16 + kMaxLights * 3 * 16);
+
+/// The lighting block of a scene's lights (at most kMaxLights; the caller checks).
+LightingBlock lightingBlock(const Lighting& lighting);
 
 }  // namespace diaphane::render
