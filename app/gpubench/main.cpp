@@ -79,6 +79,8 @@ struct Row {
     double prepareMs = 0, lightVolumeMs = 0, uploadMs = 0, firstFrameMs = 0;
     std::uint64_t lightVolumeCells = 0;
     double cpuMs = 0;  ///< stage rows: the same stage on the CPU (all cores)
+    /// GPU lighting: the light change's stages on the GPU, within light_upload_ms.
+    double gpuSweepMs = 0, gpuEstimateMs = 0;
     std::string note;
 };
 
@@ -142,24 +144,40 @@ void benchStages(const std::string& name, const Scene& scene, const Options& o,
 // One scene: every GPU method at every image size.
 void benchScene(const std::string& name, const Scene& base, const Options& o,
                 std::vector<Row>& rows) {
+    struct Variant {
+        const MethodInfo* method;
+        bool lightingOnGpu;
+    };
+    std::vector<Variant> variants;
+    for (const MethodInfo& m : methods()) {
+        if (!m.gpu) continue;
+        variants.push_back({&m, false});
+        // The light volume built on the GPU too (render::GpuRayCasterOptions::lightingOnGpu).
+        if (m.needsLightVolume) variants.push_back({&m, true});
+    }
     for (int image : o.imageSizes) {
-        for (const MethodInfo& m : methods()) {
-            if (!m.gpu) continue;
+        for (const Variant& v : variants) {
+            const MethodInfo& m = *v.method;
             Row r;
             r.volume = name;
             r.voxels = base.volume->voxelCount();
             r.image = image;
-            r.method = std::string(m.name);
+            r.method = std::string(m.name) + (v.lightingOnGpu ? "/gpu-lighting" : "");
             try {
                 Scene scene = base;
                 RenderSettings s;
                 s.method = m.method;
                 s.lightVolume.downsample = 2;
+                // GPU lighting: the CPU prepares the templates only.
+                RenderSettings prepareFor = s;
+                if (v.lightingOnGpu) prepareFor.method = Method::Templates;
                 PreparedScene prepared;
-                prepared.prepare(scene, s);
+                prepared.prepare(scene, prepareFor);
                 render::GpuRayCasterOptions go;
                 go.debugOutput = false;
-                render::GpuRayCaster gpu(prepared, s, go);
+                go.lightingOnGpu = v.lightingOnGpu;
+                render::GpuRayCaster gpu(go);
+                gpu.upload(prepared, s);
                 const render::FrameTimings t =
                     gpu.timeFrames(scene.camera, image, image, s, o.frames);
                 r.frameMs = t.medianWallMs();
@@ -167,8 +185,9 @@ void benchScene(const std::string& name, const Scene& base, const Options& o,
                 // A light change: prepare on the CPU (the light volume), upload, one frame.
                 scene.lighting.lights.at(0).direction =
                     glm::normalize(scene.lighting.lights.at(0).direction + glm::dvec3(0.4, 0, 0.2));
+                gpu.setTimedLighting(true);
                 const auto t0 = Clock::now();
-                const PrepareResult p = prepared.prepare(scene, s);
+                const PrepareResult p = prepared.prepare(scene, prepareFor);
                 r.prepareMs = msSince(t0);
                 r.lightVolumeMs = p.lightVolume.milliseconds;
                 r.lightVolumeCells = p.lightVolume.evaluated;
@@ -176,6 +195,10 @@ void benchScene(const std::string& name, const Scene& base, const Options& o,
                 gpu.upload(prepared, s);
                 gpu.finish();
                 r.uploadMs = msSince(t1);
+                if (v.lightingOnGpu) {
+                    r.gpuSweepMs = gpu.lastLightVolumeBuild().sweepMilliseconds;
+                    r.gpuEstimateMs = gpu.lastLightVolumeBuild().estimateMilliseconds;
+                }
                 const auto t2 = Clock::now();
                 gpu.render(scene.camera, image, image, s);
                 gpu.finish();
@@ -251,7 +274,7 @@ int main(int argc, char** argv) {
         std::ofstream csv(o.out);
         csv << "device,platform,volume,voxels,image,method,frame_ms,frame_gpu_ms,"
                "light_prepare_ms,light_volume_ms,light_upload_ms,light_first_frame_ms,"
-               "light_volume_cells,cpu_ms,note\n";
+               "light_volume_cells,light_gpu_sweep_ms,light_gpu_estimate_ms,cpu_ms,note\n";
         for (const Row& r : rows) {
             std::string note = r.note;
             for (char& c : note) {

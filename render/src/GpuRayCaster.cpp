@@ -107,6 +107,16 @@ struct GpuRayCaster::Impl {
     std::optional<GpuClassification> gpuClassification;
     std::optional<GpuTemplates> gpuTemplates;
     GpuLightVolume gpuLightVolume;
+    // lightingOnGpu: what the GPU-built light volume was built from.
+    struct GpuLit {
+        PreparedScene::Serials serials;
+        LightVolumeOptions options;
+        RenderSettings templateSettings;
+        bool valid = false;
+    } gpuLit;
+    GpuLightVolumeBuildStats lastBuild;
+    int lightVolumeBuilds = 0;
+    bool timedLighting = false;
     GpuCutMask gpuCutMask;
     GpuFluence gpuFluence;
     GlBuffer frameUniforms;
@@ -132,6 +142,7 @@ struct GpuRayCaster::Impl {
         gpuTemplates.reset();
         gpuVolume.reset();
         gpuLightVolume = GpuLightVolume{};
+        gpuLit.valid = false;
         gpuFluence = GpuFluence{};
         haveClassification = haveTemplates = haveLightVolume = haveLighting = haveCut = false;
         haveFluence = false;
@@ -193,6 +204,38 @@ struct GpuRayCaster::Impl {
         uploaded.lightVolume = serial;
         haveLightVolume = true;
         checkErrors("uploading the light volume");
+    }
+
+    // The template switches the light volume's estimate reads (not the camera's).
+    static bool sameTemplateSettings(const RenderSettings& a, const RenderSettings& b) {
+        return a.thinPartMultiple == b.thinPartMultiple && a.packedTemplates == b.packedTemplates &&
+               a.templateBoundaries == b.templateBoundaries &&
+               a.multipleScattering == b.multipleScattering;
+    }
+
+    bool gpuLightVolumeCurrent(const PreparedScene& p, const RenderSettings& settings) const {
+        const PreparedScene::Serials& now = p.serials();
+        return gpuLit.valid && gpuLit.serials.volume == now.volume &&
+               gpuLit.serials.classification == now.classification &&
+               gpuLit.serials.templates == now.templates &&
+               gpuLit.serials.lighting == now.lighting && gpuLit.options == settings.lightVolume &&
+               sameTemplateSettings(gpuLit.templateSettings, settings);
+    }
+
+    void buildLightVolume(const PreparedScene& p, const RenderSettings& settings) {
+        GpuLightVolumeInputs inputs;
+        inputs.voxelFromWorld = p.voxelFromWorld();
+        inputs.referenceStepMm = p.referenceStepMm();
+        inputs.labelMap = p.volume().labelMap;
+        lastBuild = gpuLightVolume.build(programs, *gpuVolume, *gpuClassification, *gpuTemplates,
+                                         p.lighting(), settings, inputs, timedLighting);
+        ++lightVolumeBuilds;
+        gpuLit.serials = p.serials();
+        gpuLit.options = settings.lightVolume;
+        gpuLit.templateSettings = settings;
+        gpuLit.valid = true;
+        haveLightVolume = true;
+        checkErrors("building the light volume on the GPU");
     }
 
     void uploadFluence(const FluenceSolver& fluence, std::uint64_t serial) {
@@ -339,8 +382,10 @@ bool GpuRayCaster::uploaded(const PreparedScene& p, const RenderSettings& settin
     if (method.needsTemplates && (!m.haveTemplates || m.uploaded.templates != now.templates)) {
         return false;
     }
-    if (method.needsLightVolume && p.lightVolume(settings) &&
-        (!m.haveLightVolume || m.uploaded.lightVolume != now.lightVolume)) {
+    if (method.needsLightVolume && m.options.lightingOnGpu) {
+        if (!m.gpuLightVolumeCurrent(p, settings)) return false;
+    } else if (method.needsLightVolume && p.lightVolume(settings) &&
+               (!m.haveLightVolume || m.uploaded.lightVolume != now.lightVolume)) {
         return false;
     }
     if (method.needsFluence && p.fluence(settings) &&
@@ -379,7 +424,9 @@ void GpuRayCaster::upload(const PreparedScene& p, const RenderSettings& settings
     if (method.needsTemplates && (!m.haveTemplates || m.uploaded.templates != now.templates)) {
         m.uploadTemplates(p);
     }
-    if (method.needsLightVolume) {
+    if (method.needsLightVolume && m.options.lightingOnGpu) {
+        if (!m.gpuLightVolumeCurrent(p, settings)) m.buildLightVolume(p, settings);
+    } else if (method.needsLightVolume) {
         const LightVolume* lv = p.lightVolume(settings);
         if (lv && (!m.haveLightVolume || m.uploaded.lightVolume != now.lightVolume)) {
             m.uploadLightVolume(*lv, now.lightVolume);
@@ -559,6 +606,14 @@ FrameTimings GpuRayCaster::timeFrames(const Camera& camera, int width, int heigh
     impl_->checkErrors("timing frames");
     return out;
 }
+
+const GpuLightVolumeBuildStats& GpuRayCaster::lastLightVolumeBuild() const {
+    return impl_->lastBuild;
+}
+
+int GpuRayCaster::lightVolumeBuilds() const { return impl_->lightVolumeBuilds; }
+
+void GpuRayCaster::setTimedLighting(bool timed) { impl_->timedLighting = timed; }
 
 const GpuUploadCounts& GpuRayCaster::uploads() const { return impl_->uploads; }
 

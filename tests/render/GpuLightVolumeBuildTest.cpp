@@ -3,7 +3,9 @@
 // light_volume_build.comp's template estimate per cell) against core's LightVolume cell by cell
 // (premultiplied factors), on the phantoms (scalar and colour) at full, half and quarter
 // resolution, with and without global shadow, a point light, a label map and the shipped real
-// CT. Prints RMSE, the largest difference and the stage times of each.
+// CT. Prints RMSE, the largest difference and the stage times of each. And the ray caster with
+// lightingOnGpu: templates-cached from the GPU-built light volume against the CPU's image, built
+// again only when the light or the classification changed.
 
 #include <gtest/gtest.h>
 
@@ -15,11 +17,13 @@
 #include <string>
 
 #include "GlTestSupport.h"
+#include "core/CpuRayCaster.h"
 #include "core/LightVolume.h"
 #include "core/Phantoms.h"
 #include "io/SceneBuilder.h"
 #include "io/VolumeLoader.h"
 #include "render/GpuLightVolume.h"
+#include "render/GpuRayCaster.h"
 #include "support/LabelScenes.h"
 #include "support/Preparing.h"
 
@@ -163,6 +167,58 @@ TEST_F(GpuLightVolumeBuild, MatchesTheCpuOnTheShippedRealCt) {
     request.path = std::string(DIAPHANE_SOURCE_DIR) + "/resources/examples/lidc-chest-ct.nrrd";
     const io::BuiltScene built = io::buildScene(io::loadVolume(request));
     check("lidc-quarter", built.scene, cached(4, true));
+}
+
+// The image from the GPU-built light volume: the cells differ from the CPU's by the RMSE above,
+// so the image tolerances are GpuLightVolumeTest's (scalar 3e-4, colour 1e-3, max 4e-3) with
+// room for that: measured on llvmpipe RMSE 2.0e-4 (scalar), 5.9e-4 (colour), max 3.4e-3.
+constexpr double kImageScalarRmse = 5e-4;
+constexpr double kImageColorRmse = 1.5e-3;
+constexpr double kImageMax = 4e-3;
+constexpr double kImageOutliers = 0.0;
+
+TEST_F(GpuLightVolumeBuild, TheRayCasterRendersFromTheGpuLightVolume) {
+    for (bool color : {false, true}) {
+        Scene scene = makePhantom("head", {color, 32});
+        const RenderSettings settings = cached(2, true);
+        // The CPU reference: templates-cached with its own light volume.
+        const test::PreparedHolder reference(scene, settings);
+        // The GPU: prepared for templates (no light volume on the CPU), lit on the GPU.
+        PreparedScene prepared;
+        prepared.prepare(scene, withTemplates());
+        render::GpuRayCasterOptions options;
+        options.lightingOnGpu = true;
+        render::GpuRayCaster gpu(options);
+        gpu.upload(prepared, settings);
+        ASSERT_TRUE(gpu.uploaded(prepared, settings));
+        gpu.render(scene.camera, 48, 48, settings);
+        const std::string name = std::string("gpu-lit-head") + (color ? "-color" : "-scalar");
+        test::expectImagesClose(
+            name, gpu.readImage(),
+            CpuRayCaster(reference.prepared()).render(scene.camera, 48, 48, settings),
+            color ? kImageColorRmse : kImageScalarRmse, kImageMax, kImageOutliers);
+        EXPECT_EQ(gpu.lightVolumeBuilds(), 1);
+        EXPECT_EQ(gpu.uploads().lightVolumeUploads, 0) << "nothing of the CPU's light volume";
+
+        // A camera move builds nothing; a light change builds again.
+        Camera moved = scene.camera;
+        moved.orbit(30.0, 10.0);
+        gpu.upload(prepared, settings);
+        gpu.render(moved, 48, 48, settings);
+        EXPECT_EQ(gpu.lightVolumeBuilds(), 1);
+        scene.lighting.lights.at(0).direction =
+            glm::normalize(scene.lighting.lights.at(0).direction + glm::dvec3(0.5, 0.0, 0.3));
+        prepared.prepare(scene, withTemplates());
+        EXPECT_FALSE(gpu.uploaded(prepared, settings));
+        gpu.upload(prepared, settings);
+        gpu.render(scene.camera, 48, 48, settings);
+        EXPECT_EQ(gpu.lightVolumeBuilds(), 2);
+        const test::PreparedHolder relit(scene, settings);
+        test::expectImagesClose(
+            name + "-relit", gpu.readImage(),
+            CpuRayCaster(relit.prepared()).render(scene.camera, 48, 48, settings),
+            color ? kImageColorRmse : kImageScalarRmse, kImageMax, kImageOutliers);
+    }
 }
 
 }  // namespace

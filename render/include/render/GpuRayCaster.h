@@ -29,6 +29,7 @@
 #include "core/Image.h"
 #include "core/PreparedScene.h"
 #include "core/RenderSettings.h"
+#include "render/GpuLightVolume.h"
 #include "render/ProgressiveRefinement.h"
 
 namespace diaphane::render {
@@ -46,6 +47,11 @@ struct GpuRayCasterOptions {
     /// in all) and renders one pass elsewhere. A value > 0 forces passes of that size, with the
     /// check that no loop was cut (for a desktop GPU whose watchdog kills long draws).
     int workPerPass = 0;
+    /// templates-cached: build the light volume on the GPU (GpuLightVolume::build, from the
+    /// uploaded volume, tables and templates) whenever the lighting, the classification, the
+    /// templates or the light-volume settings changed, instead of uploading PreparedScene's; the
+    /// caller then prepares for method templates (templates, no light volume on the CPU).
+    bool lightingOnGpu = false;
 };
 
 /// What the renderer has sent to the GPU since construction: a transfer-function or material
@@ -147,6 +153,11 @@ public:
                             RenderQuality quality = RenderQuality::Full);
 
     const GpuUploadCounts& uploads() const;
+    /// The last light volume built on the GPU (lightingOnGpu), its stages timed when
+    /// setTimedLighting(true); builds counts them.
+    const GpuLightVolumeBuildStats& lastLightVolumeBuild() const;
+    int lightVolumeBuilds() const;
+    void setTimedLighting(bool timed);
     /// Bytes of the packed photons on the GPU (4 per photon, METHOD.md §2).
     std::size_t templatePackedBytes() const;
     /// GPU memory the renderer holds (textures and buffers), bytes.
