@@ -31,10 +31,15 @@ int main(int argc, char** argv) {
     const QCommandLineOption gpu(
         QStringLiteral("gpu"),
         QStringLiteral("Use the GPU renderer even on a software rasteriser (llvmpipe)."));
+    const QCommandLineOption gpuLighting(
+        QStringLiteral("gpu-lighting"),
+        QStringLiteral("Build the light volume on the GPU as well (the default on a hardware GPU; "
+                       "on a software rasteriser the CPU builds it faster)."));
     const QCommandLineOption freshLayout(QStringLiteral("default-layout"),
                                          QStringLiteral("Ignore the saved window layout."));
     parser.addOption(cpu);
     parser.addOption(gpu);
+    parser.addOption(gpuLighting);
     parser.addOption(freshLayout);
     parser.addPositionalArgument(
         QStringLiteral("path"),
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
     options.gpuPolicy = parser.isSet(cpu)   ? Policy::Never
                         : parser.isSet(gpu) ? Policy::Always
                                             : Policy::Auto;
+    if (parser.isSet(gpuLighting)) options.gpuLightingPolicy = Policy::Always;
     options.restoreLayout = !parser.isSet(freshLayout);
     options.openDemoProject = parser.positionalArguments().isEmpty();
     diaphane::ui::MainWindow window(options);

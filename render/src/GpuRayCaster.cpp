@@ -615,6 +615,8 @@ int GpuRayCaster::lightVolumeBuilds() const { return impl_->lightVolumeBuilds; }
 
 void GpuRayCaster::setTimedLighting(bool timed) { impl_->timedLighting = timed; }
 
+const GpuRayCasterOptions& GpuRayCaster::options() const { return impl_->options; }
+
 const GpuUploadCounts& GpuRayCaster::uploads() const { return impl_->uploads; }
 
 std::size_t GpuRayCaster::templatePackedBytes() const {

@@ -484,6 +484,57 @@ TEST_F(AppTest, GpuViewportMatchesTheGpuRenderersOffscreenImage) {
     EXPECT_LT(compare(shown, test::cpuReference(*doc(), kW, kH)).meanAbs, 2.0);
 }
 
+// With the lighting on the GPU (--gpu-lighting) the viewport's templates-cached frames read a
+// light volume the GPU built in compute shaders: the worker prepares templates only, the status
+// bar names the GPU stages, the image is the CPU-lit one within the GPU renderer's tolerance, a
+// camera move builds nothing and a light change builds again.
+TEST_F(AppTest, GpuLightingBuildsTheLightVolumeOnTheGpu) {
+    viewport()->setGpuPolicy(ViewportWidget::GpuPolicy::Always);
+    viewport()->setGpuLightingPolicy(ViewportWidget::GpuPolicy::Always);
+    RenderSettings s = doc()->renderSettings();
+    s.method = Method::TemplatesCached;
+    s.lightVolume.downsample = 4;  // a few seconds on llvmpipe
+    doc()->setRenderSettings(s, QStringLiteral("Templates, cached"));
+    ASSERT_TRUE(test::waitForViewport(viewport(), 120000));
+    if (viewport()->backend() != ViewportWidget::Backend::Gpu) {
+        GTEST_SKIP() << "the viewport has no GPU renderer: "
+                     << viewport()->rendererDescription().toStdString();
+    }
+    ASSERT_TRUE(viewport()->lightingOnGpu());
+    const QString status = window_->frameStatus();
+    EXPECT_TRUE(status.contains(QStringLiteral("light volume built on the GPU: sweep")))
+        << status.toStdString();
+    const QImage lit = test::viewportImage(viewport());
+    EXPECT_GT(test::foregroundFraction(lit), 0.2);
+    std::string why;
+    const QImage reference = test::gpuReference(*doc(), kW, kH, &why);  // the CPU's light volume
+    if (reference.isNull()) GTEST_SKIP() << "no headless GPU context: " << why;
+    const test::ImageDiff d = compare(lit, reference);
+    EXPECT_LE(d.maxChannel, 3) << "mean " << d.meanAbs;
+    EXPECT_LT(d.meanAbs, 0.5);
+    if (d.maxChannel > 3) test::saveForFailure(QStringLiteral("gpu-lighting"), lit, reference);
+
+    // A camera move draws from what the GPU has; a light change builds it again.
+    const int builds = viewport()->gpuLightVolumeBuilds();
+    EXPECT_GE(builds, 1);
+    viewport()->showStandardView(StandardView::Left);
+    ASSERT_TRUE(test::waitForViewport(viewport(), 120000));
+    EXPECT_EQ(viewport()->gpuLightVolumeBuilds(), builds) << "a camera move builds nothing";
+    Lighting lighting = doc()->scene().lighting;
+    lighting.lights.at(0).direction =
+        glm::normalize(lighting.lights.at(0).direction + glm::dvec3(0.6, -0.2, 0.3));
+    doc()->setLighting(lighting, QStringLiteral("Light"));
+    ASSERT_TRUE(test::waitForViewport(viewport(), 120000));
+    EXPECT_EQ(viewport()->gpuLightVolumeBuilds(), builds + 1);
+    const QImage relit = test::viewportImage(viewport());
+    EXPECT_GT(compare(relit, lit).meanAbs, 0.5) << "the new light shows";
+    const QImage relitReference = test::gpuReference(*doc(), kW, kH, &why);
+    EXPECT_LE(compare(relit, relitReference).maxChannel, 3);
+    if (!qgetenv("DIAPHANE_SCREENSHOT_DIR").isEmpty()) {
+        test::screenshot(QStringLiteral("20-gpu-lighting-status"));
+    }
+}
+
 TEST_F(AppTest, CropAndClipCutTheVolumeInTheView) {
     const QImage whole = test::viewportImage(viewport());
     Clipping c;

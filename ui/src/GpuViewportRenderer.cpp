@@ -12,12 +12,28 @@ GpuViewportRenderer::GpuViewportRenderer(double previewScale) : previewScale_(pr
 GpuViewportRenderer::~GpuViewportRenderer() = default;
 
 void GpuViewportRenderer::ensure() {
+    // A renderer made with the other lighting choice goes (the context is current here).
+    if (gpu_ && gpu_->options().lightingOnGpu != lightingOnGpu_) release();
     if (gpu_) return;
     render::GpuRayCasterOptions options;
     options.previewScale = float(previewScale_);
+    options.lightingOnGpu = lightingOnGpu_;
     gpu_ = std::make_unique<render::GpuRayCaster>(options);
+    gpu_->setTimedLighting(true);
     uploadedRequest_ = 0;
     uploadedStep_ = 0;
+}
+
+void GpuViewportRenderer::setLightingOnGpu(bool on) { lightingOnGpu_ = on; }
+
+int GpuViewportRenderer::lightVolumeBuilds() const { return gpu_ ? gpu_->lightVolumeBuilds() : 0; }
+
+QString GpuViewportRenderer::lastLightVolumeBuild() const {
+    if (!gpu_ || gpu_->lightVolumeBuilds() == 0) return {};
+    const render::GpuLightVolumeBuildStats& s = gpu_->lastLightVolumeBuild();
+    return QStringLiteral("light volume built on the GPU: sweep %1 ms, estimate %2 ms")
+        .arg(s.sweepMilliseconds, 0, 'f', 1)
+        .arg(s.estimateMilliseconds, 0, 'f', 1);
 }
 
 bool GpuViewportRenderer::sync(RenderWorker& worker, quint64 requestId, quint64 preparedStep,

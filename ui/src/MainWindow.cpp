@@ -84,6 +84,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     editorModel_ = new TransferFunctionEditorModel(document_, this);
     viewport_ = new ViewportWidget(document_, this);
     viewport_->setGpuPolicy(options.gpuPolicy);
+    viewport_->setGpuLightingPolicy(options.gpuLightingPolicy);
     viewLayout_ = new ViewLayoutWidget(document_, viewport_, this);
     setCentralWidget(viewLayout_);
     sliceControls_ = new SliceControls(document_, viewLayout_, this);
@@ -415,6 +416,7 @@ void MainWindow::createStatusBar() {
             quality = tr("full quality");
         }
         const std::string_view name = methodName(f.method);
+        if (!f.gpuLighting.isEmpty()) quality += QStringLiteral(", ") + f.gpuLighting;
         frameLabel_->setText(tr("%1: %2 ms, %3 x %4, %5")
                                  .arg(QString::fromUtf8(name.data(), int(name.size())))
                                  .arg(f.renderMs, 0, 'f', 0)

@@ -144,7 +144,10 @@ std::optional<RenderedFrame> RenderWorker::step(const RenderRequest& req, bool c
             this, [this, id, f] { emit progress(id, f); }, Qt::QueuedConnection);
     };
     const auto start = std::chrono::steady_clock::now();
-    const PrepareResult prep = st.prepared.prepare(req.scene, req.settings, options);
+    // With the lighting on the GPU the CPU prepares what it reads: templates, no light volume.
+    RenderSettings prepareFor = req.settings;
+    if (req.lightingOnGpu && method.needsLightVolume) prepareFor.method = Method::Templates;
+    const PrepareResult prep = st.prepared.prepare(req.scene, prepareFor, options);
     frame.preparedStep = ++steps_;
     frame.classificationMs = millisecondsSince(start);
     frame.templatesUpdated = prep.templatesUpdated;

@@ -17,6 +17,7 @@
 
 #include "core/AutoExposure.h"
 #include "core/Error.h"
+#include "core/Methods.h"
 #include "render/GpuError.h"
 #include "render/GpuRayCaster.h"
 #include "render/SoftwareRasterizer.h"
@@ -160,6 +161,19 @@ void ViewportWidget::setGpuPolicy(GpuPolicy policy) {
     policy_ = policy;
     sceneChanged();
 }
+
+void ViewportWidget::setGpuLightingPolicy(GpuPolicy policy) {
+    lightingPolicy_ = policy;
+    gpuRequest_ = {};  // prepared for the other choice: prepare again
+    sceneChanged();
+}
+
+bool ViewportWidget::lightingOnGpu() const {
+    return lightingPolicy_ == GpuPolicy::Always ||
+           (lightingPolicy_ == GpuPolicy::Auto && !gl_.software);
+}
+
+int ViewportWidget::gpuLightVolumeBuilds() const { return gpu_->lightVolumeBuilds(); }
 
 void ViewportWidget::setViewScale(double scale) {
     scale = std::clamp(scale, 0.1, 1.0);
@@ -340,6 +354,7 @@ void ViewportWidget::requestGpuPrepare(bool preview) {
     r.settings = g.settings;
     r.preview = preview;
     r.prepareOnly = true;
+    r.lightingOnGpu = lightingOnGpu();
     worker_->request(std::move(r));
 }
 
@@ -403,6 +418,7 @@ void ViewportWidget::showEvent(QShowEvent*) {
 
 bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
     try {
+        gpu_->setLightingOnGpu(lightingOnGpu());
         gpu_->ensure();
         // What the worker prepared last, uploaded now unless it is preparing again (then the
         // frame shows what the GPU has, and the next preparedReady brings the rest).
@@ -438,6 +454,9 @@ bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
         frame.refining = !latest || gpuPrepared_.refining;
         frame.lightVolumeDownsample = latest ? gpuPrepared_.lightVolumeDownsample : 0;
         frame.fluencePlan = latest ? gpuPrepared_.fluencePlan : QString();
+        if (methodInfo(settings.method).needsLightVolume) {
+            frame.gpuLighting = gpu_->lastLightVolumeBuild();
+        }
         lastFrame_ = frame;
         if (!preview) lastFullFrameMs_ = frame.renderMs;
         if (!preview && frame.requestId == gpuRequest_.id) stateDirty_ = false;

@@ -15,25 +15,13 @@
 #include "render/GlBuffer.h"
 #include "render/GlTexture.h"
 #include "render/GpuClassification.h"
+#include "render/GpuLightVolumeBuild.h"
 #include "render/GpuPrograms.h"
 #include "render/GpuTemplates.h"
 #include "render/GpuTransmittanceSweep.h"
 #include "render/GpuVolume.h"
 
 namespace diaphane::render {
-
-/// What a GPU build of the light volume reads besides the bound volume and tables.
-struct GpuLightVolumeInputs {
-    glm::dmat4 voxelFromWorld{1.0};
-    double referenceStepMm = 1.0;
-    bool labelMap = false;
-};
-
-struct GpuLightVolumeBuildStats {
-    double sweepMilliseconds = 0.0;     ///< the transmittance sweeps (timed builds only)
-    double estimateMilliseconds = 0.0;  ///< the template estimate of every cell (timed only)
-    glm::ivec3 cells{0};
-};
 
 class GpuLightVolume {
 public:

@@ -29,7 +29,7 @@
 #include "core/Image.h"
 #include "core/PreparedScene.h"
 #include "core/RenderSettings.h"
-#include "render/GpuLightVolume.h"
+#include "render/GpuLightVolumeBuild.h"
 #include "render/ProgressiveRefinement.h"
 
 namespace diaphane::render {
@@ -153,6 +153,7 @@ public:
                             RenderQuality quality = RenderQuality::Full);
 
     const GpuUploadCounts& uploads() const;
+    const GpuRayCasterOptions& options() const;
     /// The last light volume built on the GPU (lightingOnGpu), its stages timed when
     /// setTimedLighting(true); builds counts them.
     const GpuLightVolumeBuildStats& lastLightVolumeBuild() const;

@@ -24,6 +24,14 @@ class RenderWorker;
 class GpuViewportRenderer {
 public:
     explicit GpuViewportRenderer(double previewScale);
+    /// Whether the GPU builds the light volume itself (render::GpuRayCasterOptions::
+    /// lightingOnGpu); a change makes a new renderer on the next ensure() (which has the
+    /// context current).
+    void setLightingOnGpu(bool on);
+    bool lightingOnGpu() const { return lightingOnGpu_; }
+    /// Light volumes the GPU built so far, and what the last one took ("" before any).
+    int lightVolumeBuilds() const;
+    QString lastLightVolumeBuild() const;
     ~GpuViewportRenderer();
 
     /// Makes the GPU renderer when there is none. Throws GpuError when it cannot be made.
@@ -56,6 +64,7 @@ public:
 
 private:
     double previewScale_;
+    bool lightingOnGpu_ = false;
     std::unique_ptr<render::GpuRayCaster> gpu_;
     quint64 uploadedRequest_ = 0;
     quint64 uploadedStep_ = 0;

@@ -38,6 +38,8 @@ public:
     struct Options {
         /// Auto, Never (--cpu) or Always (--gpu: also on a software rasteriser).
         ViewportWidget::GpuPolicy gpuPolicy = ViewportWidget::GpuPolicy::Auto;
+        /// Where the GPU renderer's light volume is built (ViewportWidget::setGpuLightingPolicy).
+        ViewportWidget::GpuPolicy gpuLightingPolicy = ViewportWidget::GpuPolicy::Auto;
         bool restoreLayout = true;  ///< restore window geometry and docks from QSettings
         /// 0: start on the shipped real CT (ExampleFiles.h demoProject(); the colour head
         /// phantom when it is missing); else the phantom at this many voxels along its largest

@@ -23,6 +23,9 @@ struct RenderRequest {
     bool preview = false;
     /// Prepare the scene only (the GPU renders it): no CPU frame.
     bool prepareOnly = false;
+    /// The GPU builds the light volume itself (render::GpuRayCasterOptions::lightingOnGpu): a
+    /// method with a light volume is prepared for its templates only.
+    bool lightingOnGpu = false;
 };
 
 }  // namespace diaphane::ui

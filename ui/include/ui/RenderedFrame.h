@@ -35,6 +35,8 @@ struct RenderedFrame {
     /// Method fluence: what the solve chose for the fluence the frame read (FluencePlan::describe;
     /// empty for other methods).
     QString fluencePlan;
+    /// GPU frames whose light volume the GPU built for this frame: what that took.
+    QString gpuLighting;
     /// More of this image will follow: path-tracing passes, or a finer light volume.
     bool refining = false;
     /// Counts the render worker's preparation steps: a request's coarse and fine steps differ

@@ -58,6 +58,14 @@ public:
     ~ViewportWidget() override;
 
     void setGpuPolicy(GpuPolicy policy);
+    /// Where the GPU backend's light volume is built: Auto on the GPU unless the context is a
+    /// software rasteriser (there the CPU is faster), Always on the GPU, Never (the CPU's,
+    /// uploaded).
+    void setGpuLightingPolicy(GpuPolicy policy);
+    /// Whether GPU frames of methods with a light volume build it on the GPU now.
+    bool lightingOnGpu() const;
+    /// Light volumes the GPU renderer built so far (lightingOnGpu).
+    int gpuLightVolumeBuilds() const;
     /// Whether the probed context is a software rasteriser (llvmpipe, softpipe, SwiftShader).
     bool softwareGl() const { return gl_.software; }
     /// The full-quality frame's resolution as a fraction of the device pixels per axis
@@ -157,6 +165,7 @@ private:
     QString gpuProblem_;
     QString gpuDescription_;
     GpuPolicy policy_ = GpuPolicy::Auto;
+    GpuPolicy lightingPolicy_ = GpuPolicy::Auto;
     double viewScale_ = 1.0;
     double previewScale_ = kPreviewScale;
     double lastFullFrameMs_ = 0.0;  ///< render time of the last full-quality frame
