@@ -101,12 +101,8 @@ void benchStages(const std::string& name, const Scene& scene, const Options& o,
             const render::GpuVolume volume(prepared.volume(), prepared.blocks().blockSize());
             render::GpuClassification classification;
             classification.upload(prepared.classification(), prepared.volume().valueRange());
-            render::GpuSweepRequest request;
-            request.voxelFromWorld = prepared.voxelFromWorld();
-            request.light = scene.lighting.lights.at(0);
-            request.cellVoxels = cells;
-            request.referenceStepMm = prepared.referenceStepMm();
-            request.labelMap = prepared.sampler().isLabelMap();
+            const render::GpuSweepRequest request =
+                render::sweepRequest(prepared, scene.lighting.lights.at(0), cells);
             const render::GlTexture target =
                 render::GpuTransmittanceSweep::allocate(volume.dims(), cells);
             render::GpuPrograms programs;

@@ -24,6 +24,16 @@ GLuint groups(int n) { return GLuint((n + kLocalSize - 1) / kLocalSize); }
 
 }  // namespace
 
+GpuSweepRequest sweepRequest(const PreparedScene& prepared, const Light& light, int cellVoxels) {
+    GpuSweepRequest r;
+    r.voxelFromWorld = prepared.voxelFromWorld();
+    r.light = light;
+    r.cellVoxels = cellVoxels;
+    r.referenceStepMm = prepared.referenceStepMm();
+    r.labelMap = prepared.sampler().isLabelMap();
+    return r;
+}
+
 GlTexture GpuTransmittanceSweep::allocate(glm::ivec3 volumeDims, int cellVoxels) {
     GlTexture t = GlTexture::create(GL_TEXTURE_3D, GL_R32F, cellDims(volumeDims, cellVoxels),
                                     "the transmittance texture");

@@ -68,12 +68,7 @@ protected:
         render::GpuVolume volume(p.volume(), p.blocks().blockSize());
         render::GpuClassification classification;
         classification.upload(p.classification(), p.volume().valueRange());
-        render::GpuSweepRequest request;
-        request.voxelFromWorld = p.voxelFromWorld();
-        request.light = light;
-        request.cellVoxels = cellVoxels;
-        request.referenceStepMm = p.referenceStepMm();
-        request.labelMap = p.sampler().isLabelMap();
+        const render::GpuSweepRequest request = render::sweepRequest(p, light, cellVoxels);
         const render::GlTexture target =
             render::GpuTransmittanceSweep::allocate(volume.dims(), cellVoxels);
         render::GpuPrograms programs;

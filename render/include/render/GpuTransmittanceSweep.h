@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/Light.h"
+#include "core/PreparedScene.h"
 #include "render/GlBuffer.h"
 #include "render/GlQuery.h"
 #include "render/GlTexture.h"
@@ -27,6 +28,9 @@ struct GpuSweepRequest {
     int stepsPerHalfVoxel = 1;     ///< sweepTransmittance's optical-depth sampling
     bool labelMap = false;         ///< the volume is a label map (label.glsl)
 };
+
+/// The request for a light over a prepared scene (its geometry, reference step, label map).
+GpuSweepRequest sweepRequest(const PreparedScene& prepared, const Light& light, int cellVoxels);
 
 struct GpuSweepStats {
     int dispatches = 0;
