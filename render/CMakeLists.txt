@@ -17,6 +17,7 @@ set(DIAPHANE_SHADER_FILES
     fullscreen.vert
     label.glsl
     light_volume.glsl
+    light_volume_build.comp
     lights.glsl
     phong.glsl
     present.frag
@@ -39,6 +40,7 @@ set(DIAPHANE_SHADER_FILES
     template_data.glsl
     templates.glsl
     tone_mapping.glsl
+    transmittance_sweep.comp
     volume.glsl
     work.glsl
 )
@@ -84,6 +86,8 @@ add_library(diaphane_render STATIC
     src/GpuClassification.cpp
     src/GpuCutMask.cpp
     src/GpuFluence.cpp
+    src/GpuTransmittanceSweep.cpp
+    src/ShaderBlocks.cpp
     src/GpuLightVolume.cpp
     src/GpuPrograms.cpp
     src/GpuRayCaster.cpp
