@@ -126,6 +126,22 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
         c[w] = int(k / std::size_t(dims[u]));
         return c;
     };
+    // lo of a row: the smallest upstream row any of its cells reads (-1: none, clamped or from
+    // outside, scattered serially).
+    std::vector<int> rowLo(source ? std::size_t(dims[w]) : 0, -1);
+    auto lowestUpstreamRow = [&](int b) {
+        int lo = std::numeric_limits<int>::max(), hi = -1;
+        for (int a = 0; a < dims[u]; ++a) {
+            const Upstream& up = ups[std::size_t(a) + std::size_t(dims[u]) * b];
+            for (int j = 0; j < 4; ++j) {
+                if (up.weight[j] <= 0.0 || up.outside >= 1.0) continue;
+                const int row = up.index[j] / dims[u];
+                lo = std::min(lo, row);
+                hi = std::max(hi, row);
+            }
+        }
+        return hi >= 0 && hi - lo <= 1 ? lo : -1;
+    };
     int previous = -1;
     for (int n = 0; n < dims[axis]; ++n) {
         if (isCancelled(cancel)) return TransmittanceGrid();
@@ -203,7 +219,10 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
                     up.outside = outside;
                     upstream = inside + (1.0 - inside) * outside;
                 }
-                const double tr = upstream * std::exp(-(tau[0] + tau[1]));
+                // exp(-tau) - 1 of each half: the losses below follow without more exponentials.
+                const double m0 = tau[0] > 0.0 ? std::expm1(-tau[0]) : 0.0;
+                const double m1 = tau[1] > 0.0 ? std::expm1(-tau[1]) : 0.0;
+                const double tr = upstream * (1.0 + m0) * (1.0 + m1);
                 grid.at(c) = float(tr);
                 if (!source) continue;
                 // The half segment behind the cell counts only where no downstream cell will
@@ -225,15 +244,16 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
                 for (int part = 0; part < 3; ++part) {
                     if (weight[part] > 0.0) albedo[part] /= weight[part];
                 }
-                const double nearLoss = upstream * std::exp(-tau[1]) - tr;
+                const double nearLoss = upstream * (1.0 + m1) * -m0;
                 (*source)[grid.index(c)] += glm::vec3(albedo[0] * (nearLoss / stepMm));
                 const std::size_t k = sliceIndex(c);
                 ups[k] = up;
-                farLoss[k] = upstream * -std::expm1(-tau[1]);
+                farLoss[k] = upstream * -m1;
                 farAlbedo[k] = albedo[1];
-                backLoss[k] = tr * -std::expm1(-tau[2]);
+                backLoss[k] = tau[2] > 0.0 ? tr * -std::expm1(-tau[2]) : 0.0;
                 backAlbedo[k] = albedo[2];
             }
+            if (source) rowLo[std::size_t(b)] = lowestUpstreamRow(b);
         });
         if (!source) continue;
         // The far halves back to the cells they came from. A row of cells gathers from two
@@ -258,22 +278,6 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
                 }
             }
         };
-        // lo of a row: the smallest upstream row any of its cells reads (-1: none, clamped or
-        // from outside, done serially).
-        std::vector<int> rowLo(static_cast<std::size_t>(dims[w]), -1);
-        for (int b = 0; b < dims[w]; ++b) {
-            int lo = std::numeric_limits<int>::max(), hi = -1;
-            for (int a = 0; a < dims[u]; ++a) {
-                const Upstream& up = ups[std::size_t(a) + std::size_t(dims[u]) * b];
-                for (int j = 0; j < 4; ++j) {
-                    if (up.weight[j] <= 0.0 || up.outside >= 1.0) continue;
-                    const int row = up.index[j] / dims[u];
-                    lo = std::min(lo, row);
-                    hi = std::max(hi, row);
-                }
-            }
-            if (hi >= 0 && hi - lo <= 1) rowLo[std::size_t(b)] = lo;
-        }
         for (int parity = 0; parity < 2; ++parity) {
             std::vector<int> rows;
             for (int b = 0; b < dims[w]; ++b) {
@@ -296,11 +300,14 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
             if (rowLo[std::size_t(b)] < 0) scatterRow(b);
         }
         if (previous >= 0) {
-            for (std::size_t v = 0; v < sliceCells; ++v) {
-                const double rest = std::max(0.0, 1.0 - coverage[v]);
-                (*source)[grid.index(cellOfSlice(previous, v))] +=
-                    glm::vec3(prevBackAlbedo[v] * (rest * prevBack[v] / stepMm));
-            }
+            parallelFor(dims[w], threads, [&](int b) {
+                const std::size_t first = std::size_t(dims[u]) * b;
+                for (std::size_t v = first; v < first + std::size_t(dims[u]); ++v) {
+                    const double rest = std::max(0.0, 1.0 - coverage[v]);
+                    (*source)[grid.index(cellOfSlice(previous, v))] +=
+                        glm::vec3(prevBackAlbedo[v] * (rest * prevBack[v] / stepMm));
+                }
+            });
         }
         prevBack.swap(backLoss);
         prevBackAlbedo.swap(backAlbedo);
@@ -308,10 +315,13 @@ TransmittanceGrid sweepTransmittance(const VolumeSampler& sampler,
     }
     if (source && previous >= 0) {
         // The last slice: nothing downstream covers its back halves.
-        for (std::size_t v = 0; v < sliceCells; ++v) {
-            (*source)[grid.index(cellOfSlice(previous, v))] +=
-                glm::vec3(prevBackAlbedo[v] * (prevBack[v] / stepMm));
-        }
+        parallelFor(dims[w], threads, [&](int b) {
+            const std::size_t first = std::size_t(dims[u]) * b;
+            for (std::size_t v = first; v < first + std::size_t(dims[u]); ++v) {
+                (*source)[grid.index(cellOfSlice(previous, v))] +=
+                    glm::vec3(prevBackAlbedo[v] * (prevBack[v] / stepMm));
+            }
+        });
     }
     return grid;
 }
