@@ -1,6 +1,7 @@
 #include "core/FluenceSolver.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -257,25 +258,54 @@ FluenceSolver::CellSums FluenceSolver::accumulateCells(
                 sums.medium.occupied[c] = sigmaT > 0.0f ? 1 : 0;
             }
     });
-    // Swept sources (directional lights): each transmittance cell's loss into the coarse cell
-    // that holds its centre, weighted by the volumes.
+    // Swept sources (directional lights): each transmittance cell's loss into the coarse cells
+    // it overlaps, by the overlapped volume (a transmittance cell of cs voxels straddles two
+    // coarse cells wherever cs does not divide f; putting it whole into the cell of its centre
+    // gave cells 2 or 3 transmittance cells per axis in turn, a striped source).
     for (std::size_t l = 0; l < lights; ++l) {
         const std::vector<glm::vec3>& src = sweptSources[l];
         if (src.empty()) continue;
         const TransmittanceGrid& t = *transmittance_[l];
         const int cs = t.cellSize();
         const glm::ivec3 td = t.dims();
-        const float weight = float(cs * cs * cs) / float(f.x * f.y * f.z);
+        const float perVoxel = 1.0f / float(f.x * f.y * f.z);
+        // Per axis, the coarse cells a transmittance cell overlaps and how many of its voxels
+        // lie in each; voxels past the last coarse cell count in the last one.
+        struct Part {
+            int cell;
+            int voxels;
+        };
+        std::array<std::vector<std::vector<Part>>, 3> parts;
+        for (int a = 0; a < 3; ++a) {
+            auto& axis = parts[std::size_t(a)];
+            axis.resize(std::size_t(td[a]));
+            const int last = layout.dims[a] - 1;
+            for (int x = 0; x < td[a]; ++x) {
+                for (int v = x * cs; v < (x + 1) * cs;) {
+                    const int c = std::min(v / f[a], last);
+                    const int end =
+                        c == last ? (x + 1) * cs : std::min((c + 1) * f[a], (x + 1) * cs);
+                    axis[std::size_t(x)].push_back({c, end - v});
+                    v = end;
+                }
+            }
+        }
         std::vector<glm::vec3>& e = sums.emission[l];
         parallelFor(layout.dims.z, threads, [&](int cz) {
             for (int z = 0; z < td.z; ++z) {
-                const int vz = std::min(z * cs + (cs - 1) / 2, dims.z - 1);
-                if (vz / f.z != cz) continue;
-                for (int y = 0; y < td.y; ++y) {
-                    const int vy = std::min(y * cs + (cs - 1) / 2, dims.y - 1);
-                    for (int x = 0; x < td.x; ++x) {
-                        const int vx = std::min(x * cs + (cs - 1) / 2, dims.x - 1);
-                        e[layout.index(vx / f.x, vy / f.y, cz)] += weight * src[t.index({x, y, z})];
+                for (const Part& pz : parts[2][std::size_t(z)]) {
+                    if (pz.cell != cz) continue;
+                    for (int y = 0; y < td.y; ++y) {
+                        for (const Part& py : parts[1][std::size_t(y)]) {
+                            const float wyz = float(py.voxels * pz.voxels) * perVoxel;
+                            for (int x = 0; x < td.x; ++x) {
+                                const glm::vec3 q = src[t.index({x, y, z})];
+                                for (const Part& px : parts[0][std::size_t(x)]) {
+                                    e[layout.index(px.cell, py.cell, cz)] +=
+                                        (wyz * float(px.voxels)) * q;
+                                }
+                            }
+                        }
                     }
                 }
             }
