@@ -92,11 +92,32 @@ FluencePlan FluencePlan::choose(const SceneOptics& o, const FluenceRule& rule) {
                           ? rule.basePerOctant
                           : (cellOptical >= kDiffusiveCellOpticalThickness ? 1 : kBasePerOctant);
     p.maxIterations = rule.maxIterations > 0 ? rule.maxIterations : kDefaultIterations;
+    if (rule.surfaceGain) {
+        const double hMin = std::min({p.layout.cellMm.x, p.layout.cellMm.y, p.layout.cellMm.z});
+        for (int c = 0; c < 3; ++c) p.surfaceGain[c] = surfaceGainFor(sigma, o.albedo[c], hMin);
+    }
     return p;
 }
 
+double FluencePlan::surfaceGainFor(double sigmaT, double albedo, double cellMm) {
+    if (!(sigmaT > 0.0) || !(cellMm * sigmaT > 1.0)) return 1.0;
+    const double rho = std::clamp(albedo, 0.0, 0.999);
+    double kappa = std::sqrt(3.0 * sigmaT * sigmaT * (1.0 - rho));
+    // At kappa = sigma_t (albedo 2/3) both terms coincide and the ratio is 0/0; the limit is
+    // continuous, so step beside it.
+    if (std::abs(kappa - sigmaT) < 1e-3 * sigmaT) kappa = sigmaT * (1.0 + 1e-3);
+    const double beta = (5.0 / 3.0) / (1.0 + 2.0 * kappa / (3.0 * sigmaT));
+    const double seen = 0.5 - beta * sigmaT / (sigmaT + kappa);
+    auto mean = [&](double h) {
+        return (-std::expm1(-sigmaT * h) / sigmaT - beta * -std::expm1(-kappa * h) / kappa) / h;
+    };
+    const double here = seen / mean(cellMm), resolved = seen / mean(1.0 / sigmaT);
+    const double gain = here / resolved;
+    return std::isfinite(gain) ? std::clamp(gain, 1.0, 4.0) : 1.0;
+}
+
 std::string FluencePlan::describe() const {
-    char text[320];
+    char text[400];
     if (!collided) {
         std::snprintf(text, sizeof text, "no collided fluence (%s)", reason.c_str());
         return text;
@@ -104,9 +125,11 @@ std::string FluencePlan::describe() const {
     const glm::ivec3 d = layout.dims;
     std::snprintf(text, sizeof text,
                   "collided fluence: %dx%dx%d cells of %.3g mm, %d directions, <= %d iterations "
-                  "(mfp %.3g mm, L_d %.3g mm, albedo %.2f/%.2f/%.2f, optical size %.3g; %s)",
+                  "(mfp %.3g mm, L_d %.3g mm, albedo %.2f/%.2f/%.2f, optical size %.3g; %s; "
+                  "surface gain %.2f/%.2f/%.2f)",
                   d.x, d.y, d.z, layout.cellMm.x, directions(), maxIterations, meanFreePathMm,
-                  diffusionLengthMm, albedo.x, albedo.y, albedo.z, opticalSize, reason.c_str());
+                  diffusionLengthMm, albedo.x, albedo.y, albedo.z, opticalSize, reason.c_str(),
+                  surfaceGain.x, surfaceGain.y, surfaceGain.z);
 
     return text;
 }

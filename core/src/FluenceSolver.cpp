@@ -436,6 +436,26 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
                 medium.sigmaS[c] = ss * (1.0f - g);
             }
         }
+        // Each cell's surface gain (FluencePlan::surfaceGainFor) from its own optical thickness
+        // and albedo: a cell the surface cuts holds less medium, is optically thinner and
+        // averages its fluence over less depth.
+        std::vector<glm::vec3> gains(medium.sigmaT.size(), glm::vec3(1.0f));
+        if (options.rule.surfaceGain) {
+            const CellLayout& layout = stats.plan.layout;
+            const double h = std::min({layout.cellMm.x, layout.cellMm.y, layout.cellMm.z});
+            parallelFor(layout.dims.z, options.threads, [&](int z) {
+                const std::size_t first = std::size_t(z) * layout.dims.x * layout.dims.y;
+                for (std::size_t c = first; c < first + std::size_t(layout.dims.x) * layout.dims.y;
+                     ++c) {
+                    const double st = medium.sigmaT[c];
+                    if (!(st > 0.0)) continue;
+                    for (int k = 0; k < 3; ++k) {
+                        gains[c][k] =
+                            float(FluencePlan::surfaceGainFor(st, medium.sigmaS[c][k] / st, h));
+                    }
+                }
+            });
+        }
         // 4. One transport solve per light.
         const auto solveStart = std::chrono::steady_clock::now();
         const bool warm = warmLayout_ == stats.plan.layout && int(warm_.size()) == lights;
@@ -487,13 +507,14 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
             // 5. S_c = phi_c / E at the cell centres.
             const Light& light = lighting.lights[std::size_t(l)];
             std::vector<glm::vec3>& cells = grid.cells(l);
+
             const CellLayout& layout = stats.plan.layout;
             for (int z = 0; z < layout.dims.z; ++z)
                 for (int y = 0; y < layout.dims.y; ++y)
                     for (int x = 0; x < layout.dims.x; ++x) {
                         const std::size_t c = layout.index(x, y, z);
-                        cells[c] =
-                            r.fluence[c] / irradianceFactor(light, layout.voxelOfCell({x, y, z}));
+                        cells[c] = r.fluence[c] * gains[c] /
+                                   irradianceFactor(light, layout.voxelOfCell({x, y, z}));
                     }
             solutions[std::size_t(l)] = r.fluence;
         }

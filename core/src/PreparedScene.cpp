@@ -192,6 +192,7 @@ FluenceStats PreparedScene::buildFluence(FluenceLevel& level, const RenderSettin
     FluenceOptions fo;
     fo.threads = s.threads;
     fo.cancel = options.cancel;
+    fo.rule.surfaceGain = s.fluence.surfaceGain;
     if (options.progress) {
         fo.progress = [&](double fraction, const std::string&) { options.progress(fraction); };
     }

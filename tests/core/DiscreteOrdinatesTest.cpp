@@ -10,6 +10,7 @@
 #include "core/Chandrasekhar.h"
 #include "core/DiffusionSolver.h"
 #include "core/DirectionSet.h"
+#include "core/FluencePlan.h"
 
 // The transport solver on its own, against closed forms: moments of the direction sets, the plane
 // albedo of a semi-infinite medium (Chandrasekhar), the white furnace, energy conservation,
@@ -125,6 +126,57 @@ TEST(DiscreteOrdinatesClosedForm, PlaneAlbedoOfASemiInfiniteMediumIsChandrasekha
             }
         }
     }
+}
+
+TEST(DiscreteOrdinatesClosedForm, SurfaceGainOfThickCellsFollowsTheResolvedSolve) {
+    // FluencePlan::surfaceGainFor against the transport solve itself: the semi-infinite medium at
+    // 0.5 mfp cells gives phi_c(z); what a camera sees of it (weight sigma e^-(sigma z)) over its
+    // mean across the top H mm, relative to the same for H = 1 mfp, is the gain a cell H thick
+    // needs. One channel per albedo.
+    const glm::dvec3 rho(0.6, 0.8, 0.9);
+    const double cellMfp = 0.5, sigma = 1.0;
+    const int wide = 48, deep = 64;
+    const CellLayout L = CellLayout::make({wide, wide, deep}, glm::dvec3(cellMfp), {1, 1, 1});
+    const CoarseMedium m = CoarseMedium::homogeneous(L, float(sigma), glm::vec3(rho));
+    TransportSource src;
+    src.emission = beamSource(m, float(sigma), glm::vec3(rho));
+    TransportOptions o;
+    o.tolerance = 1e-5;
+    const TransportResult r = DiscreteOrdinates::solve(m, src, o);
+    for (int c = 0; c < 3; ++c) {
+        std::vector<double> phi(static_cast<std::size_t>(deep));  // from the top face down
+        for (int k = 0; k < deep; ++k)
+            phi[std::size_t(k)] = r.fluence[L.index(wide / 2, wide / 2, deep - 1 - k)][c];
+        double seen = 0.0;
+        for (int k = 0; k < deep; ++k)
+            seen += phi[std::size_t(k)] *
+                    (std::exp(-sigma * k * cellMfp) - std::exp(-sigma * (k + 1) * cellMfp));
+        auto ratio = [&](double h) {
+            const int n = int(std::lround(h / cellMfp));
+            double mean = 0.0;
+            for (int k = 0; k < n; ++k) mean += phi[std::size_t(k)] / n;
+            return seen / mean;
+        };
+        for (double h : {2.0, 4.0, 8.0}) {
+            const double solved = ratio(h) / ratio(1.0 / sigma);
+            const double model = FluencePlan::surfaceGainFor(sigma, rho[c], h);
+            std::printf(
+                "albedo %.1f, cell %.0f mfp: gain from the solve %.3f, model %.3f (%+.1f%%)\n",
+                rho[c], h, solved, model, 100.0 * (model / solved - 1.0));
+            // Measured: the diffusion model lies 2-5 % under the transport solve.
+            EXPECT_GE(model, 1.0);
+            EXPECT_NEAR(model / solved, 1.0, 0.08);
+        }
+        // Cells up to a mean free path need none.
+        EXPECT_EQ(FluencePlan::surfaceGainFor(sigma, rho[c], 1.0), 1.0);
+    }
+    // Finite and continuous through albedo 2/3, where the model's two exponentials coincide.
+    const double below = FluencePlan::surfaceGainFor(1.0, 0.6660, 6.0);
+    const double above = FluencePlan::surfaceGainFor(1.0, 0.6673, 6.0);
+    EXPECT_TRUE(std::isfinite(below) && std::isfinite(above));
+    EXPECT_NEAR(below / above, 1.0, 0.01);
+    for (double a : {0.0, 0.5, 1.0})
+        EXPECT_TRUE(std::isfinite(FluencePlan::surfaceGainFor(2.0, a, 5.0)));
 }
 
 // A random heterogeneous medium: per cell sigma_t drawn log-uniformly from [lo, hi] (a fifth of

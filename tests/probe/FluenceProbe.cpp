@@ -12,7 +12,7 @@
 // across (cells across the largest extent), budget (most cells), avg (averaged sweeps), coarse
 // (1: the coarse first level that follows an edit, coarse-across and coarse-iter its size),
 // steps (camera-ray step factors, '/'-separated, rendered from the same solve), nojitter (1: the
-// same without the per-pixel jitter).
+// same without the per-pixel jitter), sgain (0: without FluencePlan::surfaceGainFor).
 
 #include <algorithm>
 #include <chrono>
@@ -165,6 +165,7 @@ int main(int argc, char** argv) {
                 int(number(kv, "coarse-across", fs.fluence.coarseCellsAcross));
             fs.fluence.coarseIterations =
                 int(number(kv, "coarse-iter", fs.fluence.coarseIterations));
+            fs.fluence.surfaceGain = number(kv, "sgain", 1) != 0;
             const bool coarse = number(kv, "coarse", 0) != 0;
             // A fresh prepared scene per configuration: its build is timed from nothing (no
             // warm start), as after opening a volume.

@@ -3,7 +3,7 @@
 // with coarseFirst (the first frame after an edit), then the fine level, then a light change
 // (coarse and fine again, the fine one warm-started), and FluenceSolver::build's phases.
 //
-//   solver_phases [size] [threads]
+//   solver_phases [size] [threads] [coarse cells across] [coarse only: 1]
 //
 // Timings on a machine shared with other builds say more in CPU time than in wall time.
 #include <sys/resource.h>
@@ -51,15 +51,17 @@ int main(int argc, char** argv) {
     RenderSettings rs;
     rs.method = Method::Fluence;
     rs.threads = argc > 2 ? std::atoi(argv[2]) : 0;
+    if (argc > 3) rs.fluence.coarseCellsAcross = std::atoi(argv[3]);
+    const bool coarseOnly = argc > 4 && std::atoi(argv[4]) == 1;
     Scene s = makePhantom("head", {false, size});
     PreparedScene p;
     RenderSettings phong = rs;
     phong.method = Method::Phong;
     p.prepare(s, phong);  // the volume's sampler and table, not timed
     step(p, s, rs, "after opening: coarse");
-    step(p, s, rs, "after opening: fine");
+    if (!coarseOnly) step(p, s, rs, "after opening: fine");
     s.lighting.lights[0].direction = glm::normalize(glm::dvec3(0.5, -0.7, 0.4));
     step(p, s, rs, "light change: coarse");
-    step(p, s, rs, "light change: fine");
+    if (!coarseOnly) step(p, s, rs, "light change: fine");
     return 0;
 }

@@ -47,6 +47,8 @@ struct FluenceRule {
     int minCellsAcross = 8;
     std::size_t maxCells = std::size_t(96) * 96 * 96;
     float skipAlbedo = 0.02f;
+    bool surfaceGain =
+        true;  ///< FluencePlan::surfaceGainFor on cells thicker than a mean free path
 };
 
 struct FluencePlan {
@@ -59,6 +61,10 @@ struct FluencePlan {
     double diffusionLengthMm = 0.0;
     double opticalSize = 0.0;  ///< sigma_t x lit extent
     glm::dvec3 albedo{0.0};
+    /// Per channel, what multiplies the solved S_c of every cell: the collided fluence a camera
+    /// sees within a mean free path of a lit surface over the mean of a cell as thick as these
+    /// (1 for cells up to a mean free path; see surfaceGainFor()).
+    glm::dvec3 surfaceGain{1.0};
     std::string reason;  ///< why these numbers
 
     int directions() const { return 24 * basePerOctant; }
@@ -66,6 +72,17 @@ struct FluencePlan {
     std::string describe() const;
 
     static FluencePlan choose(const SceneOptics& optics, const FluenceRule& rule);
+
+    /// A cell many mean free paths thick at a lit surface holds the mean of a collided fluence
+    /// that peaks within a mean free path or two of the surface and falls off over L_d inside;
+    /// every sample of the camera's first mean free path reads that mean, too dark. By the
+    /// diffusion solution of a half-space under normal incidence (exponential first-collision
+    /// source, Marshak boundary), phi_c(z) ~ e^-(sigma_t z) - beta e^-(kappa z), kappa =
+    /// sqrt(3 sigma_a sigma_t), beta = (5/3) / (1 + 2 kappa / (3 sigma_t)): the gain is the ratio
+    /// of phi_c weighted by what the camera sees, sigma_t e^-(sigma_t z), to its mean over a
+    /// cell of h mm, relative to the same ratio for a cell one mean free path thick (which the
+    /// renderer's interpolation between cell centres resolves), and never below 1.
+    static double surfaceGainFor(double sigmaT, double albedo, double cellMm);
 };
 
 }  // namespace diaphane

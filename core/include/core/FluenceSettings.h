@@ -17,6 +17,9 @@ struct FluenceSettings {
     /// this many iterations, no averaged sweeps, no first-flight scaling (0: no coarse level).
     int coarseCellsAcross = 24;
     int coarseIterations = 3;
+    /// FluencePlan::surfaceGainFor on cells thicker than a mean free path (a diagnostic switch for
+    /// the probe; projects do not store it).
+    bool surfaceGain = true;
     bool operator==(const FluenceSettings&) const = default;
 };
 
