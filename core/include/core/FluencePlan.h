@@ -45,7 +45,10 @@ struct FluenceRule {
     double meanFreePathsPerCell = 1.0;
     double cellsPerChord = 8.0;
     int minCellsAcross = 8;
-    std::size_t maxCells = std::size_t(96) * 96 * 96;
+    /// 64^3: the 2 s build of a 256^3 volume on two cores. With the surface gain, cells of two
+    /// voxels (3.6 mfp) on the benchmark's heads cost RMSE 0.034 -> 0.040 against 96^3, a tenth
+    /// of the build time.
+    std::size_t maxCells = std::size_t(64) * 64 * 64;
     float skipAlbedo = 0.02f;
     bool surfaceGain =
         true;  ///< FluencePlan::surfaceGainFor on cells thicker than a mean free path
