@@ -23,6 +23,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kOpticsSamples = 2e6;
 // First flights traced to normalise the first-collision source (about 1 % noise on the hand).
 constexpr std::uint64_t kSourceFlights = 65536;
+// Cells at least this many mean free paths thick get at most kDiffusiveAveragedSweeps averaged
+// sweeps: on the benchmark's heads (cells of 3.6 mfp) 3 instead of 8 moved RMSE by under 1 %
+// for 25-30 % less build, while the slab of optical thickness 1 and the one-voxel sheet (cells
+// of 0.1-1 mfp) came out 5-6 % dark with 3.
+constexpr double kDiffusiveCellMfp = 2.0;
+constexpr int kDiffusiveAveragedSweeps = 3;
 // Medium counts as lit where T E / E_ref exceeds this (the lit extent).
 constexpr float kLitTransmittance = 0.01f;
 
@@ -456,6 +462,14 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
                 }
             });
         }
+        // Cells two mean free paths thick or more carry a smooth angular flux: the averaged
+        // sweeps against the fixed directions' ray effects do little there.
+        const double cellMfp =
+            stats.plan.meanFreePathMm > 0.0
+                ? std::min({stats.plan.layout.cellMm.x, stats.plan.layout.cellMm.y,
+                            stats.plan.layout.cellMm.z}) /
+                      stats.plan.meanFreePathMm
+                : 0.0;
         // 4. One transport solve per light.
         const auto solveStart = std::chrono::steady_clock::now();
         const bool warm = warmLayout_ == stats.plan.layout && int(warm_.size()) == lights;
@@ -471,7 +485,9 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
             to.diffusionAcceleration = options.diffusionAcceleration;
             to.diffusionTolerance = options.diffusionTolerance;
             to.rotateDirections = options.rotateDirections;
-            to.averagedSweeps = options.averagedSweeps;
+            to.averagedSweeps = cellMfp >= kDiffusiveCellMfp
+                                    ? std::min(options.averagedSweeps, kDiffusiveAveragedSweeps)
+                                    : options.averagedSweeps;
             to.seed = options.seed;
             to.closure = options.closure;
             to.threads = options.threads;

@@ -211,6 +211,7 @@ TEST(FluenceSolverPlan, CellsFollowTheMeanFreePathTheDiffusionLengthAndTheBudget
     o.maxAlbedo = 0.6f;
     o.litExtentMm = 40.0;
     FluenceRule rule;
+    rule.maxCells = 96 * 96 * 96;  // the rule's own choice here; the budget comes last
     FluencePlan p = FluencePlan::choose(o, rule);
     std::printf("thick:  %s\n", p.describe().c_str());
     EXPECT_TRUE(p.collided);

@@ -12,8 +12,7 @@ struct FluenceSettings {
     /// > 0: at most this many cells in the fine grid instead of the rule's budget.
     int maxCells = 0;
     /// Sweeps with fresh directions averaged after convergence (FluenceOptions::averagedSweeps).
-    /// 3: on the benchmark's heads and hand RMSE within 1 % of 8 for 25-30 % less build time.
-    int averagedSweeps = 3;
+    int averagedSweeps = 8;
     /// The first solution after an edit: at most this many cells across the largest extent,
     /// this many iterations, no averaged sweeps, no first-flight scaling (0: no coarse level).
     int coarseCellsAcross = 24;

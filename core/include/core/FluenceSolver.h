@@ -39,7 +39,8 @@ struct FluenceOptions {
     bool diffusionAcceleration = true;
     double diffusionTolerance = 1e-2;  ///< TransportOptions::diffusionTolerance
     bool rotateDirections = false;
-    /// Sweeps with fresh directions averaged after convergence (TransportOptions::averagedSweeps).
+    /// Sweeps with fresh directions averaged after convergence (TransportOptions::averagedSweeps);
+    /// at most 3 where the plan's cells are two mean free paths thick or more.
     int averagedSweeps = 8;
     SweepClosure closure = SweepClosure::Exponential;
     float phaseG = 0.0f;  ///< Henyey-Greenstein asymmetry, (-1, 1)
