@@ -1,6 +1,7 @@
 #include "core/FluenceSolver.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -22,6 +23,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kOpticsSamples = 2e6;
 // First flights traced to normalise the first-collision source (about 1 % noise on the hand).
 constexpr std::uint64_t kSourceFlights = 65536;
+// Cells at least this many mean free paths thick get at most kDiffusiveAveragedSweeps averaged
+// sweeps: on the benchmark's heads (cells of 3.6 mfp) 3 instead of 8 moved RMSE by under 1 %
+// for 25-30 % less build, while the slab of optical thickness 1 and the one-voxel sheet (cells
+// of 0.1-1 mfp) came out 5-6 % dark with 3.
+constexpr double kDiffusiveCellMfp = 2.0;
+constexpr int kDiffusiveAveragedSweeps = 3;
 // Medium counts as lit where T E / E_ref exceeds this (the lit extent).
 constexpr float kLitTransmittance = 0.01f;
 
@@ -257,25 +264,54 @@ FluenceSolver::CellSums FluenceSolver::accumulateCells(
                 sums.medium.occupied[c] = sigmaT > 0.0f ? 1 : 0;
             }
     });
-    // Swept sources (directional lights): each transmittance cell's loss into the coarse cell
-    // that holds its centre, weighted by the volumes.
+    // Swept sources (directional lights): each transmittance cell's loss into the coarse cells
+    // it overlaps, by the overlapped volume (a transmittance cell of cs voxels straddles two
+    // coarse cells wherever cs does not divide f; putting it whole into the cell of its centre
+    // gave cells 2 or 3 transmittance cells per axis in turn, a striped source).
     for (std::size_t l = 0; l < lights; ++l) {
         const std::vector<glm::vec3>& src = sweptSources[l];
         if (src.empty()) continue;
         const TransmittanceGrid& t = *transmittance_[l];
         const int cs = t.cellSize();
         const glm::ivec3 td = t.dims();
-        const float weight = float(cs * cs * cs) / float(f.x * f.y * f.z);
+        const float perVoxel = 1.0f / float(f.x * f.y * f.z);
+        // Per axis, the coarse cells a transmittance cell overlaps and how many of its voxels
+        // lie in each; voxels past the last coarse cell count in the last one.
+        struct Part {
+            int cell;
+            int voxels;
+        };
+        std::array<std::vector<std::vector<Part>>, 3> parts;
+        for (int a = 0; a < 3; ++a) {
+            auto& axis = parts[std::size_t(a)];
+            axis.resize(std::size_t(td[a]));
+            const int last = layout.dims[a] - 1;
+            for (int x = 0; x < td[a]; ++x) {
+                for (int v = x * cs; v < (x + 1) * cs;) {
+                    const int c = std::min(v / f[a], last);
+                    const int end =
+                        c == last ? (x + 1) * cs : std::min((c + 1) * f[a], (x + 1) * cs);
+                    axis[std::size_t(x)].push_back({c, end - v});
+                    v = end;
+                }
+            }
+        }
         std::vector<glm::vec3>& e = sums.emission[l];
         parallelFor(layout.dims.z, threads, [&](int cz) {
             for (int z = 0; z < td.z; ++z) {
-                const int vz = std::min(z * cs + (cs - 1) / 2, dims.z - 1);
-                if (vz / f.z != cz) continue;
-                for (int y = 0; y < td.y; ++y) {
-                    const int vy = std::min(y * cs + (cs - 1) / 2, dims.y - 1);
-                    for (int x = 0; x < td.x; ++x) {
-                        const int vx = std::min(x * cs + (cs - 1) / 2, dims.x - 1);
-                        e[layout.index(vx / f.x, vy / f.y, cz)] += weight * src[t.index({x, y, z})];
+                for (const Part& pz : parts[2][std::size_t(z)]) {
+                    if (pz.cell != cz) continue;
+                    for (int y = 0; y < td.y; ++y) {
+                        for (const Part& py : parts[1][std::size_t(y)]) {
+                            const float wyz = float(py.voxels * pz.voxels) * perVoxel;
+                            for (int x = 0; x < td.x; ++x) {
+                                const glm::vec3 q = src[t.index({x, y, z})];
+                                for (const Part& px : parts[0][std::size_t(x)]) {
+                                    e[layout.index(px.cell, py.cell, cz)] +=
+                                        (wyz * float(px.voxels)) * q;
+                                }
+                            }
+                        }
                     }
                 }
             }
@@ -406,6 +442,34 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
                 medium.sigmaS[c] = ss * (1.0f - g);
             }
         }
+        // Each cell's surface gain (FluencePlan::surfaceGainFor) from its own optical thickness
+        // and albedo: a cell the surface cuts holds less medium, is optically thinner and
+        // averages its fluence over less depth.
+        std::vector<glm::vec3> gains(medium.sigmaT.size(), glm::vec3(1.0f));
+        if (options.rule.surfaceGain) {
+            const CellLayout& layout = stats.plan.layout;
+            const double h = std::min({layout.cellMm.x, layout.cellMm.y, layout.cellMm.z});
+            parallelFor(layout.dims.z, options.threads, [&](int z) {
+                const std::size_t first = std::size_t(z) * layout.dims.x * layout.dims.y;
+                for (std::size_t c = first; c < first + std::size_t(layout.dims.x) * layout.dims.y;
+                     ++c) {
+                    const double st = medium.sigmaT[c];
+                    if (!(st > 0.0)) continue;
+                    for (int k = 0; k < 3; ++k) {
+                        gains[c][k] =
+                            float(FluencePlan::surfaceGainFor(st, medium.sigmaS[c][k] / st, h));
+                    }
+                }
+            });
+        }
+        // Cells two mean free paths thick or more carry a smooth angular flux: the averaged
+        // sweeps against the fixed directions' ray effects do little there.
+        const double cellMfp =
+            stats.plan.meanFreePathMm > 0.0
+                ? std::min({stats.plan.layout.cellMm.x, stats.plan.layout.cellMm.y,
+                            stats.plan.layout.cellMm.z}) /
+                      stats.plan.meanFreePathMm
+                : 0.0;
         // 4. One transport solve per light.
         const auto solveStart = std::chrono::steady_clock::now();
         const bool warm = warmLayout_ == stats.plan.layout && int(warm_.size()) == lights;
@@ -421,7 +485,9 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
             to.diffusionAcceleration = options.diffusionAcceleration;
             to.diffusionTolerance = options.diffusionTolerance;
             to.rotateDirections = options.rotateDirections;
-            to.averagedSweeps = options.averagedSweeps;
+            to.averagedSweeps = cellMfp >= kDiffusiveCellMfp
+                                    ? std::min(options.averagedSweeps, kDiffusiveAveragedSweeps)
+                                    : options.averagedSweeps;
             to.seed = options.seed;
             to.closure = options.closure;
             to.threads = options.threads;
@@ -457,13 +523,14 @@ FluenceStats FluenceSolver::build(const Classification& classification, const Li
             // 5. S_c = phi_c / E at the cell centres.
             const Light& light = lighting.lights[std::size_t(l)];
             std::vector<glm::vec3>& cells = grid.cells(l);
+
             const CellLayout& layout = stats.plan.layout;
             for (int z = 0; z < layout.dims.z; ++z)
                 for (int y = 0; y < layout.dims.y; ++y)
                     for (int x = 0; x < layout.dims.x; ++x) {
                         const std::size_t c = layout.index(x, y, z);
-                        cells[c] =
-                            r.fluence[c] / irradianceFactor(light, layout.voxelOfCell({x, y, z}));
+                        cells[c] = r.fluence[c] * gains[c] /
+                                   irradianceFactor(light, layout.voxelOfCell({x, y, z}));
                     }
             solutions[std::size_t(l)] = r.fluence;
         }
