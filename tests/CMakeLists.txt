@@ -125,6 +125,7 @@ if(TARGET diaphane_io)
         io/ExampleExposureTest.cpp
         io/IoTestUtil.cpp
         io/LabelDataTest.cpp
+        io/LabelMapDetectionTest.cpp
         io/LabelTableTest.cpp
         io/ModalityInferenceTest.cpp
         io/ResearchFormatTest.cpp

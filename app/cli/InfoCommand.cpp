@@ -5,6 +5,7 @@
 #include "SceneSource.h"
 #include "core/Error.h"
 #include "core/ModalityInference.h"
+#include "io/LabelMapDetection.h"
 #include "io/LoadCancelled.h"
 #include "io/SceneBuilder.h"
 #include "io/VolumeLoader.h"
@@ -42,6 +43,9 @@ void addMetadata(nlohmann::json& j, const io::LoadedVolume& lv) {
     if (!m.modality.empty()) j["modality"] = m.modality;
     if (!m.modalityInferredFrom.empty()) j["modalityInferredFrom"] = m.modalityInferredFrom;
     j["preset"] = io::suitedPreset(lv);
+    if (const io::LabelMapEvidence labels = io::detectLabelMap(lv); labels.isLabelMap) {
+        j["labelMap"] = {{"labels", labels.labels}, {"reason", labels.reason}};
+    }
     if (!m.units.empty()) j["units"] = m.units;
     if (!m.seriesDescription.empty()) j["seriesDescription"] = m.seriesDescription;
     if (!m.transferSyntax.empty()) j["transferSyntax"] = m.transferSyntax;
@@ -71,7 +75,12 @@ void printVolume(const Volume& v, const io::LoadedVolume* lv, const char* indent
                             ? ""
                             : (" (inferred from " + m->modalityInferredFrom + ")").c_str());
         }
-        std::printf("%spreset      %s\n", indent, io::suitedPreset(*lv).c_str());
+        if (const io::LabelMapEvidence labels = io::detectLabelMap(*lv); labels.isLabelMap) {
+            std::printf("%slabel map   %s: shown as labels (--preset %s shows the values)\n",
+                        indent, labels.reason.c_str(), io::suitedPreset(*lv).c_str());
+        } else {
+            std::printf("%spreset      %s\n", indent, io::suitedPreset(*lv).c_str());
+        }
         if (!m->transferSyntax.empty()) {
             std::printf("%ssyntax      %s\n", indent, m->transferSyntax.c_str());
         }

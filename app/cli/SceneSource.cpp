@@ -84,7 +84,12 @@ Scene loadScene(const Args& args) {
     }
     // Warnings only once the scene is complete, so a failure stays one line.
     printWarnings(loaded);
-    if (!loaded.metadata.modalityInferredFrom.empty()) {
+    if (!built.labelMapReason.empty()) {
+        std::fprintf(stderr,
+                     "diaphane-cli: a label map (%s): shown as labels, one colour per label; "
+                     "--preset NAME shows the values\n",
+                     built.labelMapReason.c_str());
+    } else if (!loaded.metadata.modalityInferredFrom.empty()) {
         std::fprintf(stderr, "diaphane-cli: modality %s (inferred from %s): preset %s\n",
                      modalityTitle(loaded.metadata.modality).c_str(),
                      loaded.metadata.modalityInferredFrom.c_str(), built.preset.c_str());

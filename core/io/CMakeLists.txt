@@ -29,6 +29,7 @@ add_library(diaphane_io STATIC
     src/ImageDecoder.cpp
     src/Jpeg2000.cpp
     src/LabelTable.cpp
+    src/LabelMapDetection.cpp
     src/LabelVolume.cpp
     src/MetaImageReader.cpp
     src/NiftiReader.cpp

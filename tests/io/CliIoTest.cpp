@@ -145,6 +145,32 @@ TEST(CliIo, RenderWithALabelMap) {
     std::filesystem::remove_all(tmp);
 }
 
+// A mask opened as the volume is a label map: info says so (text and JSON) and render shows it
+// by label, saying so on stderr; --preset renders its values instead.
+TEST(CliIo, AMaskOpenedAsTheVolumeIsShownAsLabels) {
+    REQUIRE_DATA(dir, "seg3d_tooth_and_masks");
+    const std::string mask = quote(dir + "/BrainSkull.nrrd");
+    const Result info = run("info " + mask);
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_NE(info.output.find("label map   2 integer values, piecewise constant"),
+              std::string::npos)
+        << info.output;
+    const Result json = run("info " + mask + " --json", true);
+    ASSERT_EQ(json.exitCode, 0) << json.output;
+    EXPECT_EQ(nlohmann::json::parse(json.output)["labelMap"]["labels"], 2);
+    const std::string tmp = makeTempDir("cli-mask");
+    const Result labels = run("render " + mask + " --size 48x48 --threads 2 --method phong --out " +
+                              tmp + "/labels.png");
+    EXPECT_EQ(labels.exitCode, 0) << labels.output;
+    EXPECT_NE(labels.output.find("shown as labels, one colour per label"), std::string::npos)
+        << labels.output;
+    const Result values = run("render " + mask + " --preset mr-body --size 48x48 --threads 2 " +
+                              "--method phong --out " + tmp + "/values.png");
+    EXPECT_EQ(values.exitCode, 0) << values.output;
+    EXPECT_EQ(values.output.find("shown as labels"), std::string::npos) << values.output;
+    std::filesystem::remove_all(tmp);
+}
+
 // Slice spacing that varies by a few percent loads with a warning on stderr; more needs
 // --resample-spacing, which says what it did.
 TEST(CliIo, UnevenSpacingWarnsOrNeedsResampling) {

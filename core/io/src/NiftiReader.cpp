@@ -29,7 +29,10 @@ struct Header {
     int xyztUnits = 0;
     std::string description;
     std::string intentName;
+    int intentCode = 0;  ///< NIFTI_INTENT_*: 1002 is NIFTI_INTENT_LABEL
 };
+
+constexpr int kIntentLabel = 1002;  // NIFTI_INTENT_LABEL
 
 template <typename T>
 T get(const std::uint8_t* h, std::size_t off, bool swap) {
@@ -63,6 +66,7 @@ Header parseHeader(const std::uint8_t* h, std::size_t size, const std::string& s
         r.description.assign(reinterpret_cast<const char*>(h + 148), 80);
         if (!r.analyze) {
             r.intentName.assign(reinterpret_cast<const char*>(h + 328), 16);
+            r.intentCode = get<std::int16_t>(h, 68, r.swap);
             r.qformCode = get<std::int16_t>(h, 252, r.swap);
             r.sformCode = get<std::int16_t>(h, 254, r.swap);
             for (int i = 0; i < 3; ++i)
@@ -91,6 +95,7 @@ Header parseHeader(const std::uint8_t* h, std::size_t size, const std::string& s
         r.sclInter = get<double>(h, 184, r.swap);
         r.description.assign(reinterpret_cast<const char*>(h + 240), 80);
         r.intentName.assign(reinterpret_cast<const char*>(h + 508), 16);
+        r.intentCode = get<std::int32_t>(h, 504, r.swap);
         r.qformCode = get<std::int32_t>(h, 344, r.swap);
         r.sformCode = get<std::int32_t>(h, 348, r.swap);
         for (int i = 0; i < 3; ++i) r.quatern[i] = get<double>(h, 352 + 8 * std::size_t(i), r.swap);
@@ -297,6 +302,8 @@ LoadedVolume loadNifti(const std::string& path, LoadContext& context) {
     meta.fileCount = hdr.pair ? 2 : 1;
     meta.seriesDescription = hdr.description;
     if (!hdr.intentName.empty()) meta.headerHints.push_back(hdr.intentName);
+    // What io/LabelMapDetection.h reads as a label map's own word.
+    if (hdr.intentCode == kIntentLabel) meta.headerHints.push_back("NIfTI intent label");
     checkPayloadSize(payload, path);
     auto source = openData(layout, payload, path);
     return assemblePayload(payload, grid, *source, meta, context, path);

@@ -4,6 +4,7 @@
 
 #include "core/Error.h"
 #include "core/Presets.h"
+#include "io/LabelMapDetection.h"
 #include "io/LabelVolume.h"
 
 namespace diaphane::io {
@@ -41,14 +42,18 @@ RenderSettings defaultRenderSettings() {
     return s;
 }
 
-ModalityHints modalityHints(const LoadedVolume& loaded) {
+ModalityHints modalityHints(const VolumeMetadata& metadata, const Volume& volume) {
     ModalityHints hints;
-    hints.units = loaded.metadata.units;
-    hints.text = loaded.metadata.headerHints;
-    hints.text.push_back(loaded.metadata.seriesDescription);
-    hints.text.push_back(loaded.metadata.studyDescription);
-    hints.text.push_back(loaded.volume->description);
+    hints.units = metadata.units;
+    hints.text = metadata.headerHints;
+    hints.text.push_back(metadata.seriesDescription);
+    hints.text.push_back(metadata.studyDescription);
+    hints.text.push_back(volume.description);
     return hints;
+}
+
+ModalityHints modalityHints(const LoadedVolume& loaded) {
+    return modalityHints(loaded.metadata, *loaded.volume);
 }
 
 std::string suitedPreset(const LoadedVolume& loaded) {
@@ -57,7 +62,14 @@ std::string suitedPreset(const LoadedVolume& loaded) {
     return choosePreset(*loaded.volume, loaded.metadata.modality, head);
 }
 
-BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset) {
+BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset, bool asScalar) {
+    if (preset.empty() && !asScalar) {
+        if (const LabelMapEvidence labels = detectLabelMap(loaded); labels.isLabelMap) {
+            BuiltScene out = buildLabelScene(loaded.volume, LabelTable{});
+            out.labelMapReason = labels.reason;
+            return out;
+        }
+    }
     BuiltScene out;
     out.preset = preset.empty() ? suitedPreset(loaded) : preset;
     const auto& names = presetNames();

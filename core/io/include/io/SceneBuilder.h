@@ -23,19 +23,25 @@ struct BuiltScene {
     RenderSettings settings;
     /// The preset applied (empty for label scenes).
     std::string preset;
+    /// Shown as labels because the data is a label map (io/LabelMapDetection.h): why, as the
+    /// data panel and the CLI say it; empty for scalar scenes and explicit label scenes.
+    std::string labelMapReason;
 };
 
 /// What the loaded data says about itself for the modality inference and the choice between
 /// the MR brain and body presets: units, header hints (the file name among them), descriptions.
 ModalityHints modalityHints(const LoadedVolume& loaded);
+ModalityHints modalityHints(const VolumeMetadata& metadata, const Volume& volume);
 
 /// The preset that suits the loaded data (core choosePreset with its modality, the MR brain
 /// preset for a head).
 std::string suitedPreset(const LoadedVolume& loaded);
 
-/// The scene of a loaded volume with the preset `preset`, or the one that suits it when empty.
-/// Throws diaphane::Error for an unknown preset name.
-BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset = {});
+/// The scene of a loaded volume with the preset `preset`, or the one that suits it when empty;
+/// with no preset, a label map (detectLabelMap) becomes a label scene (buildLabelScene) unless
+/// `asScalar`. Throws diaphane::Error for an unknown preset name.
+BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset = {},
+                      bool asScalar = false);
 
 /// A label map (on a volume's grid) classified by label: one material per label present
 /// (background 0 none), named and coloured from the table (numbered when it is empty).

@@ -1,0 +1,101 @@
+#include "io/LabelMapDetection.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <vector>
+
+namespace diaphane::io {
+namespace {
+
+constexpr int kMaxLabelValue = 65535;  // what label scenes (LabelTable) hold
+
+// The words a header or file name uses for a segmentation: "brain1_label.nrrd",
+// "example_seg.nii.gz", "Brain_mask", a NIfTI intent name "label" (the reader also adds
+// "nifti intent label" for intent code 1002).
+bool namesALabelMap(const std::vector<std::string>& hints) {
+    static const char* const kWords[] = {"label", "labels",       "labelmap",
+                                         "seg",   "segmentation", "mask"};
+    for (const std::string& hint : hints) {
+        std::string word;
+        auto check = [&word] {
+            const bool hit = std::any_of(std::begin(kWords), std::end(kWords),
+                                         [&](const char* w) { return word == w; });
+            word.clear();
+            return hit;
+        };
+        for (const char c : hint) {
+            if (std::isalpha(static_cast<unsigned char>(c))) {
+                word += char(std::tolower(static_cast<unsigned char>(c)));
+            } else if (check()) {
+                return true;
+            }
+        }
+        if (check()) return true;
+    }
+    return false;
+}
+
+// Fraction of the neighbour pairs along i with either voxel non-zero whose values differ.
+double changingPairs(const Volume& v) {
+    const glm::ivec3 d = v.dims();
+    std::size_t foreground = 0, changing = 0;
+    for (int k = 0; k < d.z; ++k) {
+        for (int j = 0; j < d.y; ++j) {
+            std::size_t at = v.index(0, j, k);
+            float left = v.scalarAt(at);
+            for (int i = 1; i < d.x; ++i) {
+                const float right = v.scalarAt(++at);
+                if (left != 0.0f || right != 0.0f) {
+                    ++foreground;
+                    if (left != right) ++changing;
+                }
+                left = right;
+            }
+        }
+    }
+    return foreground == 0 ? 1.0 : double(changing) / double(foreground);
+}
+
+}  // namespace
+
+LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
+    LabelMapEvidence out;
+    if (!loaded.volume || loaded.volume->isColor() || loaded.volume->empty()) return out;
+    const Volume& v = *loaded.volume;
+    std::vector<char> seen(kMaxLabelValue + 1, 0);
+    int distinct = 0;
+    const std::size_t n = v.voxelCount();
+    for (std::size_t i = 0; i < n; ++i) {
+        const float value = v.scalarAt(i);
+        if (!(value >= 0.0f) || value > float(kMaxLabelValue) || value != std::floor(value)) {
+            return out;  // negative, fractional or NaN: a measurement
+        }
+        char& s = seen[std::size_t(value)];
+        if (!s) {
+            s = 1;
+            if (++distinct > LabelMapEvidence::kMaxLabels) return out;
+        }
+    }
+    if (distinct < 2) return out;  // an empty (constant) volume has nothing to label
+    out.labels = distinct;
+    const std::string values = std::to_string(distinct) + " integer values";
+    std::vector<std::string> hints = loaded.metadata.headerHints;
+    hints.push_back(loaded.metadata.seriesDescription);
+    hints.push_back(v.description);
+    if (namesALabelMap(hints)) {
+        out.isLabelMap = true;
+        out.reason = values + ", named a label map in the file";
+        return out;
+    }
+    const double changing = changingPairs(v);
+    if (changing < LabelMapEvidence::kMaxChangingPairs) {
+        out.isLabelMap = true;
+        out.reason = values + ", piecewise constant (" +
+                     std::to_string(int(std::lround(changing * 100.0))) +
+                     "% of foreground neighbours differ)";
+    }
+    return out;
+}
+
+}  // namespace diaphane::io
