@@ -59,6 +59,7 @@ add_library(diaphane_ui STATIC
     include/ui/ViewportPolicy.h
     include/ui/ViewportWidget.h
     include/ui/ViewportWindow.h
+    include/ui/WorkProgressWidget.h
     include/ui/VolumeAxesWidget.h
     include/ui/VolumeInfo.h
     include/ui/VolumeLoadJob.h
@@ -115,6 +116,7 @@ add_library(diaphane_ui STATIC
     src/ViewportPolicy.cpp
     src/ViewportWidget.cpp
     src/ViewportWindow.cpp
+    src/WorkProgressWidget.cpp
     src/VolumeAxesWidget.cpp
     src/VolumeLoadJob.cpp
 )

@@ -23,6 +23,7 @@ add_executable(ui_tests
     ../io/DicomWriter.cpp
     ConvertDialogTest.cpp
     EditLatencyTest.cpp
+    WorkProgressTest.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 find_package(DCMTK REQUIRED CONFIG)

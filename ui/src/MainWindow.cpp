@@ -54,6 +54,7 @@
 #include "ui/UndoShortcutFilter.h"
 #include "ui/ViewLayoutWidget.h"
 #include "ui/ViewportWidget.h"
+#include "ui/WorkProgressWidget.h"
 
 namespace diaphane::ui {
 namespace {
@@ -384,6 +385,7 @@ void MainWindow::createStatusBar() {
     statusBar()->addPermanentWidget(templateLabel_);
     statusBar()->addPermanentWidget(frameLabel_);
     minipAdvisor_ = new MinipAdvisor(document_, statusBar());
+    workProgress_ = new WorkProgressWidget(viewport_, statusBar());
     rendererLabel_->setText(viewport_->rendererDescription());
     // The voxel under the mouse on a slice: position, value and material.
     connect(viewLayout_, &ViewLayoutWidget::hovered, this, [this](const QString& readout) {
@@ -399,21 +401,7 @@ void MainWindow::createStatusBar() {
             frameLabel_->setText(tr("Frame failed: %1").arg(f.error));
             return;
         }
-        // Never "full quality" for a frame that more refinement will replace.
-        QString quality;
-        if (f.preview) {
-            quality = tr("preview");
-        } else if (f.samplesPerPixel > 0) {
-            quality = tr("%1 samples/pixel%2")
-                          .arg(f.samplesPerPixel)
-                          .arg(f.refining ? tr(", refining") : QString());
-        } else if (f.refining && f.method == Method::Fluence) {
-            quality = tr("coarse fluence, refining");
-        } else if (f.refining) {
-            quality = tr("coarse light volume (1/%1), refining").arg(f.lightVolumeDownsample);
-        } else {
-            quality = tr("full quality");
-        }
+        const QString quality = frameQuality(f);
         const std::string_view name = methodName(f.method);
         frameLabel_->setText(tr("%1: %2 ms, %3 x %4, %5")
                                  .arg(QString::fromUtf8(name.data(), int(name.size())))

@@ -99,6 +99,15 @@ void RenderWorker::request(RenderRequest request) {
     wake_.notify_all();
 }
 
+void RenderWorker::cancelWork() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!inWork_) return;
+    userCancel_ = true;
+    cancel_ = true;
+    // A request queued behind it (the full frame after a preview) would start the same work.
+    pending_.reset();
+}
+
 bool RenderWorker::busy() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return working_ || pending_.has_value();
@@ -221,6 +230,7 @@ void RenderWorker::run() {
             working_ = true;
             inWork_ = req;
             cancel_ = false;
+            userCancel_ = false;
         }
         std::optional<RenderedFrame> result;
         bool more = false;
@@ -242,28 +252,44 @@ void RenderWorker::run() {
         } else {
             refining.reset();
         }
+        bool byUser = false;
         {
             std::lock_guard<std::mutex> lock(mutex_);
             inWork_.reset();
+            byUser = userCancel_;
+            userCancel_ = false;
         }
-        if (!result) continue;  // cancelled: nothing to show
-        const RenderedFrame frame = std::move(*result);
+        if (byUser) {  // the user stopped it (maybe just as a step ended): no further steps
+            refining.reset();
+            more = false;
+        }
+        if (result) {
+            const RenderedFrame frame = std::move(*result);
+            const bool prepareOnly = req.prepareOnly;
+            // Queued to the worker object's thread; dropped if it is gone.
+            QMetaObject::invokeMethod(
+                this,
+                [this, frame, prepareOnly] {
+                    if (prepareOnly) {
+                        emit preparedReady(frame);
+                    } else {
+                        emit frameReady(frame);
+                    }
+                },
+                Qt::QueuedConnection);
+        }
+        if (byUser) {  // after the step's frame, if any
+            const quint64 id = req.id;
+            QMetaObject::invokeMethod(
+                this, [this, id] { emit cancelled(id); }, Qt::QueuedConnection);
+        }
+        if (!result) continue;  // cancelled: nothing more to do
+        const quint64 lastStep = steps_;
         const bool prepareOnly = req.prepareOnly;
-        // Queued to the worker object's thread; dropped if it is gone.
-        QMetaObject::invokeMethod(
-            this,
-            [this, frame, prepareOnly] {
-                if (prepareOnly) {
-                    emit preparedReady(frame);
-                } else {
-                    emit frameReady(frame);
-                }
-            },
-            Qt::QueuedConnection);
         if (prepareOnly && more) {
             // Give the UI thread the chance to upload this step before the next changes it.
             std::unique_lock<std::mutex> lock(mutex_);
-            const quint64 step = frame.preparedStep;
+            const quint64 step = lastStep;
             wake_.wait_for(lock, kUploadWait,
                            [&] { return stop_ || pending_.has_value() || uploadedStep_ >= step; });
         }

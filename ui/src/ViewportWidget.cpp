@@ -59,6 +59,8 @@ ViewportWidget::ViewportWidget(SceneDocument* document, QWidget* parent)
     connect(&settleTimer_, &QTimer::timeout, this, &ViewportWidget::refine);
     connect(worker_.get(), &RenderWorker::frameReady, this, &ViewportWidget::cpuFrameReady);
     connect(worker_.get(), &RenderWorker::preparedReady, this, &ViewportWidget::gpuPrepared);
+    connect(worker_.get(), &RenderWorker::progress, this, &ViewportWidget::workerProgress);
+    connect(worker_.get(), &RenderWorker::cancelled, this, &ViewportWidget::workerCancelled);
     for (auto signal : {&SceneDocument::sceneReplaced, &SceneDocument::classificationChanged,
                         &SceneDocument::lightingChanged, &SceneDocument::renderSettingsChanged,
                         &SceneDocument::cameraChanged}) {
@@ -231,7 +233,8 @@ bool ViewportWidget::upToDate() const {
     }
     if (backend_ == Backend::Cpu) {
         return lastFrame_.requestId == lastRequestId_ && !lastFrame_.preview &&
-               !lastFrame_.refining && lastFrame_.error.isEmpty() && !lastFrame_.image.isNull();
+               !lastFrame_.refining && !lastFrame_.cancelled && lastFrame_.error.isEmpty() &&
+               !lastFrame_.image.isNull();
     }
     return false;
 }
@@ -343,9 +346,42 @@ void ViewportWidget::requestGpuPrepare(bool preview) {
     worker_->request(std::move(r));
 }
 
+QString ViewportWidget::workStage() const {
+    return methodInfo(document_->renderSettings().method).needsFluence
+               ? tr("solving the fluence")
+               : tr("building the light volume");
+}
+
+quint64 ViewportWidget::latestRequestId() const {
+    return backend_ == Backend::Gpu ? gpuRequest_.id : lastRequestId_;
+}
+
+void ViewportWidget::workerProgress(quint64, double fraction) {
+    // The worker does one request's work at a time (an edit cancels what it makes stale; a
+    // camera move waits for it): whichever it is, it is what the user waits for.
+    emit workProgress(fraction);
+}
+
+void ViewportWidget::cancelWork() { worker_->cancelWork(); }
+
+void ViewportWidget::workerCancelled(quint64 requestId) {
+    // What is on screen stays, marked: nothing more comes until the next edit (the worker
+    // dropped the requests queued behind the cancelled one).
+    cancelledRequest_ = latestRequestId();
+    if (lastFrame_.requestId != requestId) {  // an image of the state before the edit
+        lastFrame_.lightVolumeDownsample = 0;
+        lastFrame_.fluencePlan.clear();
+    }
+    lastFrame_.refining = false;
+    lastFrame_.cancelled = true;
+    emit workEnded(true);
+    emit frameShown(lastFrame_);
+}
+
 void ViewportWidget::gpuPrepared(const RenderedFrame& frame) {
     if (frame.templatesUpdated) emit templatesUpdated(frame.templateUpdate, frame.classificationMs);
     if (frame.requestId == gpuRequest_.id) gpuPrepared_ = frame;
+    if (!frame.refining) emit workEnded(false);
     if (!frame.error.isEmpty() && frame.requestId == gpuRequest_.id) {
         lastFrame_ = frame;
         emit frameShown(frame);
@@ -370,6 +406,8 @@ void ViewportWidget::cpuFrameReady(const RenderedFrame& frame) {
     // A full frame's automatic exposure becomes the document's (it is mapped with it already).
     if (!frame.preview && frame.error.isEmpty()) document_->setMeasuredExposure(frame.exposure);
     repaint3d();
+    // Path-tracing passes refine without light-volume work; previews build none.
+    if (!frame.preview && (!frame.refining || frame.samplesPerPixel > 0)) emit workEnded(false);
     emit frameShown(frame);
 }
 
@@ -435,7 +473,8 @@ bool ViewportWidget::renderGpu(unsigned framebuffer, QSize px) {
         frame.size = QSize(gpu_->frameWidth(), gpu_->frameHeight());
         frame.preparedStep = gpu_->uploadedStep();
         const bool latest = frame.preparedStep == gpuPrepared_.preparedStep;
-        frame.refining = !latest || gpuPrepared_.refining;
+        frame.cancelled = frame.requestId == cancelledRequest_;
+        frame.refining = (!latest || gpuPrepared_.refining) && !frame.cancelled;
         frame.lightVolumeDownsample = latest ? gpuPrepared_.lightVolumeDownsample : 0;
         frame.fluencePlan = latest ? gpuPrepared_.fluencePlan : QString();
         lastFrame_ = frame;

@@ -31,6 +31,7 @@ class SurfacePicker;
 class TransferFunctionEditorModel;
 class TransferFunctionPanel;
 class ViewLayoutWidget;
+class WorkProgressWidget;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -64,6 +65,8 @@ public:
     TransferFunctionPanel* transferFunctionPanel() const { return tfPanel_; }
     /// The status bar's MinIP advice (lung window inside the body).
     MinipAdvisor* minipAdvisor() const { return minipAdvisor_; }
+    /// The status bar's progress and Cancel of light-volume and fluence work.
+    WorkProgressWidget* workProgress() const { return workProgress_; }
     MaterialPanel* materialPanel() const { return materialPanel_; }
     LightingPanel* lightingPanel() const { return lightingPanel_; }
     ScatteringPanel* scatteringPanel() const { return scatteringPanel_; }
@@ -108,6 +111,7 @@ private:
     ScissorsController* scissors_;
     TransferFunctionPanel* tfPanel_;
     MinipAdvisor* minipAdvisor_ = nullptr;
+    WorkProgressWidget* workProgress_ = nullptr;
     MaterialPanel* materialPanel_;
     LightingPanel* lightingPanel_;
     ScatteringPanel* scatteringPanel_;

@@ -5,6 +5,7 @@
 #include <QString>
 
 #include "core/Methods.h"
+#include "ui/RenderedFrame.h"
 
 namespace diaphane::ui {
 
@@ -12,5 +13,8 @@ namespace diaphane::ui {
 QString methodLabel(Method m);
 /// One line for a tooltip.
 QString methodDescription(Method m);
+/// The status bar's quality of a frame: "preview", "full quality", "coarse light volume (1/8),
+/// refining", "... cancelled"; never "full quality" for a frame more refinement will replace.
+QString frameQuality(const ui::RenderedFrame& f);
 
 }  // namespace diaphane::ui

@@ -45,6 +45,11 @@ public:
     void request(RenderRequest request);
     /// Whether a request is queued or in progress (refinement included).
     bool busy() const;
+    /// The user's Cancel: abandons the light-volume or fluence work of the request in progress,
+    /// its refinement and any request queued behind it (what was shown last stays; a coarse
+    /// level already built is kept). The worker then emits cancelled(); a later request starts
+    /// the work again.
+    void cancelWork();
 
     /// The prepared scene, for a GPU upload on the calling thread, or null when the worker is
     /// preparing right now (try again at the next preparedReady). Pair with unlockAfterUpload().
@@ -62,6 +67,8 @@ signals:
     void preparedReady(const diaphane::ui::RenderedFrame& frame);
     /// Light-volume progress of the request in work, 0 to 1.
     void progress(quint64 requestId, double fraction);
+    /// cancelWork() stopped the work of this request before it finished.
+    void cancelled(quint64 requestId);
 
 private:
     void run();
@@ -79,6 +86,7 @@ private:
     quint64 uploadedStep_ = 0;
     quint64 steps_ = 0;  ///< preparation steps so far (the worker thread's)
     std::atomic<bool> cancel_{false};
+    bool userCancel_ = false;  ///< cancel_ was set by cancelWork() (under mutex_)
 
     std::mutex sceneMutex_;  ///< held while the prepared scene changes
     struct State;

@@ -37,6 +37,9 @@ struct RenderedFrame {
     QString fluencePlan;
     /// More of this image will follow: path-tracing passes, or a finer light volume.
     bool refining = false;
+    /// The user cancelled the work that would have refined (or replaced) this image: it stays
+    /// as it is until the next edit.
+    bool cancelled = false;
     /// Counts the render worker's preparation steps: a request's coarse and fine steps differ
     /// (what the GPU has uploaded is known by it).
     quint64 preparedStep = 0;

@@ -89,6 +89,9 @@ public:
     QImage grabFramebuffer();
     /// The native surface (tests send mouse events to it, as the window system does).
     ViewportWindow* surface() const { return surface_; }
+    /// What the long work of the latest request is called ("building the light volume",
+    /// "solving the fluence": the CLI's words on stderr).
+    QString workStage() const;
 
 signals:
     void rendererChanged(const QString& description);
@@ -99,10 +102,18 @@ signals:
     void pickRequested(QPointF pos);
     /// A closed shape drawn in scissors mode, widget pixels, at least three points.
     void scissorsDrawn(const QPolygonF& shape);
+    /// Light-volume or fluence progress of the worker, 0 to 1 (workStage() says which).
+    void workProgress(double fraction);
+    /// The long work ended: a full frame with nothing more to come, or cancelled by
+    /// cancelWork().
+    void workEnded(bool cancelled);
 
 public slots:
     void showStandardView(diaphane::ui::StandardView view);
     void resetView();
+    /// Stops the light-volume or fluence work in progress: the view keeps what it shows
+    /// (lastFrame().cancelled), and the next edit starts the work again.
+    void cancelWork();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -136,6 +147,10 @@ private:
     void rememberFullFrame();
     void cpuFrameReady(const RenderedFrame& frame);
     void gpuPrepared(const RenderedFrame& frame);
+    /// The id of the latest request to the worker (CPU frame or GPU preparation).
+    quint64 latestRequestId() const;
+    void workerProgress(quint64 requestId, double fraction);
+    void workerCancelled(quint64 requestId);
     /// The render worker prepares the scene of the GPU's next frame (a preview or full).
     void requestGpuPrepare(bool preview);
     QString cpuReasonText(CpuReason reason, Method method) const;
@@ -180,6 +195,7 @@ private:
     GpuRequest gpuRequest_;
     RenderedFrame gpuPrepared_;  // the worker's last preparedReady (no image)
     bool gpuPreview_ = false;
+    quint64 cancelledRequest_ = 0;  ///< the request whose work the user cancelled last
 
     // CPU frames: the latest request and the frame on screen.
     quint64 nextRequestId_ = 1;
