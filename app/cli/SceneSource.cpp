@@ -84,6 +84,9 @@ Scene loadScene(const Args& args) {
     }
     // Warnings only once the scene is complete, so a failure stays one line.
     printWarnings(loaded);
+    if (!built.emptyWarning.empty()) {
+        std::fprintf(stderr, "diaphane-cli: warning: %s\n", built.emptyWarning.c_str());
+    }
     if (!built.labelMapReason.empty()) {
         std::fprintf(stderr,
                      "diaphane-cli: a label map (%s): shown as labels, one colour per label; "

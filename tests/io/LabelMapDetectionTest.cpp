@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "IoTestUtil.h"
+#include "core/Material.h"
 #include "io/LabelMapDetection.h"
 #include "io/SceneBuilder.h"
 
@@ -121,6 +122,31 @@ TEST(LabelMapDetectionData, Seg3dMasksAndTotalSegmentatorMapsAreLabels) {
                                    totalseg + "/example_mr_sm.nii.gz"}) {
         EXPECT_FALSE(io::detectLabelMap(load(file)).isLabelMap) << file;
     }
+}
+
+// A preset whose materials miss every value of the volume says so, instead of a black view
+// without a word: the gantry-tilted dicom2nifti CT is noise from -1024 to -770 HU, no bone.
+TEST(PresetShowsNothing, SaysWhyTheViewIsEmpty) {
+    Volume v(glm::ivec3(4), ScalarType::Int16);
+    for (int i = 0; i < 64; ++i) v.setScalar(i % 4, (i / 4) % 4, i / 16, float(-1024 + 4 * i));
+    const std::vector<Material> bone = {
+        makeMaterial("bone", 200, 3000, 50, 0.5f, glm::vec3(1), 0.9f, 1.4f)};
+    const std::string why = io::presetShowsNothing(v, bone, "ct-bone");
+    EXPECT_NE(why.find("preset ct-bone shows nothing of this volume: its values lie in -1024 .. "
+                       "-772, outside every material (bone 200 .. 3000)"),
+              std::string::npos)
+        << why;
+    const std::vector<Material> air = {
+        makeMaterial("air", -1100, -900, 0, 0.5f, glm::vec3(1), 0.9f, 1.4f)};
+    EXPECT_TRUE(io::presetShowsNothing(v, air, "air").empty());
+}
+
+TEST(PresetShowsNothing, TheGantryTiltedNoiseSeriesUnderCtBone) {
+    REQUIRE_DATA(dir, "dicom2nifti_tests/failing/gantrytilting/001");
+    const io::BuiltScene built = io::buildScene(load(dir));
+    EXPECT_EQ(built.preset, "ct-bone");
+    EXPECT_NE(built.emptyWarning.find("values lie in -1024 .. -770"), std::string::npos)
+        << built.emptyWarning;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "NumberText.h"
 #include "core/Error.h"
 #include "core/Presets.h"
 #include "io/LabelMapDetection.h"
@@ -87,9 +88,26 @@ BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset, boo
     }
     out.scene.volume = loaded.volume;
     out.scene.materials = presetMaterials(out.preset, *loaded.volume);
+    out.emptyWarning = presetShowsNothing(*loaded.volume, out.scene.materials, out.preset);
     frameAndLight(out.scene);
     out.settings = defaultRenderSettings();
     return out;
+}
+
+std::string presetShowsNothing(const Volume& volume, const std::vector<Material>& materials,
+                               const std::string& preset) {
+    if (volume.isColor() || volume.empty()) return {};
+    const glm::dvec2 range = volume.valueRange();
+    std::string bands;
+    for (const Material& m : materials) {
+        if (!m.visible || m.opacity <= 0.0f) continue;
+        if (m.lower - 0.5 * m.edge <= range.y && m.upper + 0.5 * m.edge >= range.x) return {};
+        bands += (bands.empty() ? "" : ", ") + m.name + " " + numberText(m.lower) + " .. " +
+                 numberText(m.upper);
+    }
+    return "preset " + preset + " shows nothing of this volume: its values lie in " +
+           numberText(range.x) + " .. " + numberText(range.y) + ", outside every material (" +
+           bands + "); choose another preset or edit the materials";
 }
 
 BuiltScene buildLabelScene(std::shared_ptr<const Volume> labels, const LabelTable& table) {

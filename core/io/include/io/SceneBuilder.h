@@ -26,6 +26,8 @@ struct BuiltScene {
     /// Shown as labels because the data is a label map (io/LabelMapDetection.h): why, as the
     /// data panel and the CLI say it; empty for scalar scenes and explicit label scenes.
     std::string labelMapReason;
+    /// The preset shows nothing of this volume (presetShowsNothing); empty when it does.
+    std::string emptyWarning;
 };
 
 /// What the loaded data says about itself for the modality inference and the choice between
@@ -46,6 +48,12 @@ BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset = {}
 /// A label map (on a volume's grid) classified by label: one material per label present
 /// (background 0 none), named and coloured from the table (numbered when it is empty).
 BuiltScene buildLabelScene(std::shared_ptr<const Volume> labels, const LabelTable& table);
+
+/// Why materials show nothing of a volume: no visible material's interval (with its soft edge)
+/// meets the volume's value range. Empty when one does. A real case: the gantry-tilted
+/// dicom2nifti CT holds only noise from -1024 to -770 HU, so ct-bone is black.
+std::string presetShowsNothing(const Volume& volume, const std::vector<Material>& materials,
+                               const std::string& preset);
 
 /// A camera framing the scene's volume by its shape and the key light for that view
 /// (core/Scene.h keyLight: 45 degrees to the viewer's left, 35 above).
