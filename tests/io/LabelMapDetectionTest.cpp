@@ -76,6 +76,9 @@ TEST_F(LabelMapDetection, ImagesStayScalar) {
     };
     EXPECT_FALSE(io::detectLabelMap(load(nrrd("textured.nrrd", textured))).isLabelMap);
     EXPECT_FALSE(io::buildScene(load(nrrd("textured2.nrrd", textured))).scene.volume->labelMap);
+    // The same over a constant background that is not 0: the background is the commonest value.
+    auto onGrey = [](int i, int j, int k) { return shells(i, j, k) ? 120 + (i * 7 + j) % 60 : 3; };
+    EXPECT_FALSE(io::detectLabelMap(load(nrrd("on-grey.nrrd", onGrey))).isLabelMap);
     // More than 256 values cannot be labels, however smooth (a 16-bit ramp).
     const std::string ramp = path("ramp.nrrd");
     std::string header =

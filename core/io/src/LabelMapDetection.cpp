@@ -36,8 +36,9 @@ bool namesALabelMap(const std::vector<std::string>& hints) {
     return false;
 }
 
-// Fraction of the neighbour pairs along i with either voxel non-zero whose values differ.
-double changingPairs(const Volume& v) {
+// Fraction of the neighbour pairs along i with either voxel off the background whose values
+// differ.
+double changingPairs(const Volume& v, float background) {
     const glm::ivec3 d = v.dims();
     std::size_t foreground = 0, changing = 0;
     for (int k = 0; k < d.z; ++k) {
@@ -46,7 +47,7 @@ double changingPairs(const Volume& v) {
             float left = v.scalarAt(at);
             for (int i = 1; i < d.x; ++i) {
                 const float right = v.scalarAt(++at);
-                if (left != 0.0f || right != 0.0f) {
+                if (left != background || right != background) {
                     ++foreground;
                     if (left != right) ++changing;
                 }
@@ -63,7 +64,7 @@ LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
     LabelMapEvidence out;
     if (!loaded.volume || loaded.volume->isColor() || loaded.volume->empty()) return out;
     const Volume& v = *loaded.volume;
-    std::vector<char> seen(kMaxLabelValue + 1, 0);
+    std::vector<std::size_t> count(kMaxLabelValue + 1, 0);
     int distinct = 0;
     const std::size_t n = v.voxelCount();
     for (std::size_t i = 0; i < n; ++i) {
@@ -71,12 +72,12 @@ LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
         if (!(value >= 0.0f) || value > float(kMaxLabelValue) || value != std::floor(value)) {
             return out;  // negative, fractional or NaN: a measurement
         }
-        char& s = seen[std::size_t(value)];
-        if (!s) {
-            s = 1;
-            if (++distinct > LabelMapEvidence::kMaxLabels) return out;
+        if (count[std::size_t(value)]++ == 0 && ++distinct > LabelMapEvidence::kMaxLabels) {
+            return out;
         }
     }
+    // The background: the commonest value (0 in a segmentation, the air of an image).
+    const float background = float(std::max_element(count.begin(), count.end()) - count.begin());
     if (distinct < 2) return out;  // an empty (constant) volume has nothing to label
     out.labels = distinct;
     const std::string values = std::to_string(distinct) + " integer values";
@@ -88,7 +89,7 @@ LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
         out.reason = values + ", named a label map in the file";
         return out;
     }
-    const double changing = changingPairs(v);
+    const double changing = changingPairs(v, background);
     if (changing < LabelMapEvidence::kMaxChangingPairs) {
         out.isLabelMap = true;
         out.reason = values + ", piecewise constant (" +

@@ -4,13 +4,13 @@
 // under a CT or MR preset is an opaque dome and a multi-label map scattered fragments; shown as
 // labels (io::buildLabelScene) each label gets its own material and colour.
 //
-// The test, as ITK-SNAP and 3D Slicer decide which files to offer as segmentations: every value
-// a non-negative integer, at most kMaxLabels distinct values, and either a header that says so
-// (NIfTI intent "label", a file or header naming a label, segmentation or mask) or piecewise
-// constant content: of the neighbour pairs along the rows that touch the foreground, fewer than
-// kMaxChangingPairs differ. On the real data in ../shared/data label maps measure 0.02-0.38
-// (thin skull shells and small ROIs the highest), images 0.78-0.98 (noise and texture change
-// almost every neighbour), so 0.5 separates them with room on both sides.
+// The test: every value a non-negative integer, at most kMaxLabels distinct values, and either
+// a header that says so (NIfTI intent "label", a file or header naming a label, segmentation or
+// mask) or piecewise constant content: of the neighbour pairs along the rows that touch the
+// foreground (any value but the commonest, the background), fewer than kMaxChangingPairs
+// differ. On the real data in ../shared/data label maps measure 0.02-0.38 (thin skull shells
+// and small ROIs the highest), images 0.78-0.98 (noise and texture change almost every
+// neighbour), so 0.5 separates them with room on both sides.
 
 #include <string>
 
