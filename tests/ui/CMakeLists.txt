@@ -24,6 +24,8 @@ add_executable(ui_tests
     ConvertDialogTest.cpp
     EditLatencyTest.cpp
     WorkProgressTest.cpp
+    LabelMapGuiTest.cpp
+    ModalityProjectTest.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 find_package(DCMTK REQUIRED CONFIG)

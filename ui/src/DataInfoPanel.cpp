@@ -10,9 +10,24 @@
 #include "core/ModalityInference.h"
 #include "core/Presets.h"
 #include "ui/SceneDocument.h"
+#include "ui/SceneFromVolume.h"
 #include "ui/VolumeAxesWidget.h"
 
 namespace diaphane::ui {
+namespace {
+
+// "Label: [combo]" on a row of its own; the row is returned, the combo set.
+QWidget* comboRow(QWidget* parent, const QString& label, QComboBox** combo) {
+    auto* row = new QWidget(parent);
+    *combo = new QComboBox(row);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(new QLabel(label, row));
+    layout->addWidget(*combo, 1);
+    return row;
+}
+
+}  // namespace
 
 DataInfoPanel::DataInfoPanel(SceneDocument* document, QWidget* parent)
     : QWidget(parent), document_(document) {
@@ -25,8 +40,7 @@ DataInfoPanel::DataInfoPanel(SceneDocument* document, QWidget* parent)
     scroll->setWidget(label_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    modalityRow_ = new QWidget(this);
-    modality_ = new QComboBox(modalityRow_);
+    modalityRow_ = comboRow(this, tr("Modality:"), &modality_);
     for (const std::string& code : modalityCodes()) {
         if (code == "XC") continue;  // colour data is colour, whatever is chosen
         modality_->addItem(QString::fromStdString(modalityTitle(code)),
@@ -35,13 +49,20 @@ DataInfoPanel::DataInfoPanel(SceneDocument* document, QWidget* parent)
     modality_->setToolTip(
         tr("The file does not say what kind of scan this is; the modality was inferred. "
            "Choosing another applies the preset that suits it."));
-    auto* modalityLayout = new QHBoxLayout(modalityRow_);
-    modalityLayout->setContentsMargins(0, 0, 0, 0);
-    modalityLayout->addWidget(new QLabel(tr("Modality:"), modalityRow_));
-    modalityLayout->addWidget(modality_, 1);
     connect(modality_, &QComboBox::activated, this, &DataInfoPanel::chooseModality);
+    showAsRow_ = comboRow(this, tr("Show as:"), &showAs_);
+    showAs_->setObjectName(QStringLiteral("combo.showAs"));
+    showAs_->addItem(tr("Labels"), int(DataKind::Labels));
+    showAs_->addItem(tr("Scalar values"), int(DataKind::Scalar));
+    showAs_->setToolTip(
+        tr("The file holds a few integer values, as a segmentation does: shown as labels, one "
+           "colour per label, or as scalar values under a preset."));
+    connect(showAs_, &QComboBox::activated, this, [this](int index) {
+        showVolumeAs(*document_, DataKind(showAs_->itemData(index).toInt()));
+    });
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(showAsRow_);
     layout->addWidget(modalityRow_);
     layout->addWidget(scroll, 1);
     auto* orientation = new QGroupBox(tr("Orientation"), this);
@@ -70,6 +91,9 @@ void DataInfoPanel::refresh() {
         document_->hasVolume() && !info.inferredModality.isEmpty() && info.kind == DataKind::Scalar;
     modalityRow_->setVisible(inferred);
     if (inferred) modality_->setCurrentIndex(modality_->findData(info.modality));
+    const bool labelMap = document_->hasVolume() && !info.labelMapReason.isEmpty();
+    showAsRow_->setVisible(labelMap);
+    if (labelMap) showAs_->setCurrentIndex(showAs_->findData(int(info.kind)));
     if (!document_->hasVolume()) {
         label_->setText(tr("No volume loaded."));
         return;
@@ -88,8 +112,15 @@ void DataInfoPanel::refresh() {
     row(tr("Data"), info.title);
     row(tr("Source"), info.sourcePath);
     row(tr("Format"), info.format);
+    if (!info.labelMapReason.isEmpty()) {
+        row(tr("Label map"), info.kind == DataKind::Labels
+                                 ? tr("shown as labels (%1)").arg(info.labelMapReason)
+                                 : tr("shown as scalar values (%1)").arg(info.labelMapReason));
+    }
     const QString modality = QString::fromStdString(modalityTitle(info.modality.toStdString()));
-    if (info.inferredModality.isEmpty()) {
+    if (info.kind == DataKind::Labels && !info.labelMapReason.isEmpty()) {
+        // A segmentation has no modality of its own (Show as scalar values brings it back).
+    } else if (info.inferredModality.isEmpty()) {
         row(tr("Modality"), info.modality.isEmpty() ? QString() : modality);
     } else if (info.modality == info.inferredModality) {
         row(tr("Modality"), tr("%1 (inferred from %2)").arg(modality, info.modalityInferredFrom));

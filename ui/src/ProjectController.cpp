@@ -13,6 +13,7 @@
 #include "core/ProjectScene.h"
 #include "export/ProjectVolume.h"
 #include "io/LoadCancelled.h"
+#include "io/SceneBuilder.h"
 #include "io/VolumeFormat.h"
 #include "ui/ExampleFiles.h"
 #include "ui/OpenController.h"
@@ -101,11 +102,14 @@ Project ProjectController::currentProject() const {
         data.phantomColor = shown.phantomColor;
     }
     data.axes = document_->volumeAxes();
-    // Saved only when the user chose another modality than the one inferred.
+    // The modality as the user sees it, whenever the file gives none or another one: what was
+    // inferred or chosen comes back exactly, whatever a later inference would say.
     const VolumeInfo& info = document_->info();
-    data.modality = !info.inferredModality.isEmpty() && info.modality != info.inferredModality
-                        ? info.modality.toStdString()
-                        : std::string();
+    const bool saveModality = !info.inferredModality.isEmpty() ||
+                              (!info.fileModality.isEmpty() && info.modality != info.fileModality);
+    data.modality = saveModality ? info.modality.toStdString() : std::string();
+    // A label map opened as the volume and shown as scalar values is saved as the volume.
+    if (!info.labelMapReason.isEmpty() && info.kind != DataKind::Labels) data.labelsPath.clear();
     Project p = projectFromScene(document_->scene(), document_->renderSettings(),
                                  document_->toneMapping(), data);
     p.slices = document_->sliceViews();
@@ -121,7 +125,10 @@ void ProjectController::dataOpened(const QString& path) {
         data_ = phantomSource(document_->scene());
         return;
     }
-    if (document_->info().kind == DataKind::Labels) {
+    // Labels put on the open volume (Materials from label volume); a label map opened as the
+    // volume is both the volume and its labels.
+    const bool labelMap = !document_->info().labelMapReason.isEmpty();
+    if (document_->info().kind == DataKind::Labels && !labelMap) {
         data_.labelsPath = QFileInfo(path).absoluteFilePath().toStdString();
         return;
     }
@@ -140,6 +147,7 @@ void ProjectController::dataOpened(const QString& path) {
         d.spacing = loaded.volume->spacing() / glm::dvec3(md.downsample);
         d.orientation = axisCodes(loaded.volume->direction());
     }
+    if (labelMap) d.labelsPath = d.path;
     data_ = d;
 }
 
@@ -376,16 +384,20 @@ void ProjectController::finishLoad() {
     } else {
         info = volumeInfo(r.metadata, q(d.path), color);
     }
+    if (r.scene.volume && d.kind != ProjectDataSource::Kind::Phantom) {
+        info.headScan = isHeadScan(*r.scene.volume, io::modalityHints(r.metadata, *r.scene.volume));
+    }
     if (!d.labelsPath.empty()) {
         info.kind = DataKind::Labels;
         info.units = tr("label");
+        if (d.labelsPath == d.path) info.labelMapReason = tr("the project shows it as labels");
     }
     // A shipped example opens as an untitled project made from it: Save asks where to save
     // and never overwrites the shipped file (nor fails on a read-only install).
     const bool example = isShippedExample(loadingFile_);
     info.title = example ? tr("%1 (example)").arg(QFileInfo(loadingFile_).completeBaseName())
                          : QFileInfo(loadingFile_).fileName();
-    if (!d.modality.empty() && !info.inferredModality.isEmpty()) info.modality = q(d.modality);
+    if (!d.modality.empty()) info.modality = q(d.modality);
     document_->replaceScene(r.scene, loading_.settings, info, d.axes);
     document_->restoreSliceState(loading_.slices, loading_.measurements);
     document_->restoreToneMapping(loading_.toneMapping);

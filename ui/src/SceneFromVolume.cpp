@@ -4,8 +4,11 @@
 #include <QFileInfo>
 #include <algorithm>
 
+#include "core/Presets.h"
+#include "io/LabelVolume.h"
 #include "io/SceneBuilder.h"
 #include "io/VolumeFormat.h"
+#include "ui/SceneDocument.h"
 
 namespace diaphane::ui {
 namespace {
@@ -30,10 +33,22 @@ RenderSettings carryOver(const RenderSettings& current, const Scene& scene) {
 LoadedScene sceneFromVolume(const io::LoadedVolume& loaded, const QString& sourcePath,
                             const RenderSettings& current) {
     LoadedScene out;
-    out.scene = io::buildScene(loaded).scene;
+    const io::BuiltScene built = io::buildScene(loaded);
+    out.scene = built.scene;
     out.settings = carryOver(current, out.scene);
     out.info = volumeInfo(loaded.metadata, sourcePath, loaded.volume->isColor());
     out.info.headScan = isHeadScan(*loaded.volume, io::modalityHints(loaded));
+    if (!built.emptyWarning.empty()) out.info.warnings.prepend(q(built.emptyWarning));
+    if (!built.labelMapReason.empty()) {
+        out.info.kind = DataKind::Labels;
+        out.info.labelMapReason = q(built.labelMapReason);
+        out.info.units = tr("label");
+        out.info.warnings.prepend(
+            tr("Shown as labels, one colour per label (%1 labels): the file holds %2. Show as "
+               "scalar values above renders the numbers instead.")
+                .arg(out.scene.materials.size())
+                .arg(out.info.labelMapReason));
+    }
     if (loaded.labels && !loaded.labelTable.empty()) {
         // A slice stack with a segmentation: offered through "materials from label volume".
         out.info.warnings << tr(
@@ -56,6 +71,8 @@ VolumeInfo volumeInfo(const io::VolumeMetadata& md, const QString& sourcePath, b
     if (!md.modalityInferredFrom.empty()) {
         info.inferredModality = info.modality;
         info.modalityInferredFrom = q(md.modalityInferredFrom);
+    } else {
+        info.fileModality = info.modality;
     }
     info.patient = q(md.patientName);
     if (!md.patientId.empty()) info.patient += QStringLiteral(" (%1)").arg(q(md.patientId));
@@ -84,6 +101,31 @@ LoadedScene sceneFromLabels(std::shared_ptr<const Volume> labels, const io::Labe
             .arg(labelPath)
             .arg(out.scene.materials.size()));
     return out;
+}
+
+void showVolumeAs(SceneDocument& document, DataKind kind) {
+    const VolumeInfo& now = document.info();
+    if (!document.hasVolume() || now.labelMapReason.isEmpty() || kind == DataKind::Color ||
+        kind == now.kind) {
+        return;
+    }
+    auto volume = std::make_shared<Volume>(*document.loadedVolume());  // shares the voxels
+    volume->labelMap = kind == DataKind::Labels;
+    Scene scene = document.scene();
+    VolumeInfo info = now;
+    info.kind = kind;
+    scene.transferFunction = TransferFunction{};
+    if (kind == DataKind::Labels) {
+        scene.materials = io::buildLabelScene(volume, io::LabelTable{}).scene.materials;
+        info.units = tr("label");
+    } else {
+        const std::string preset =
+            choosePreset(*volume, info.modality.toStdString(), info.headScan);
+        scene.materials = presetMaterials(preset, *volume);
+        info.units.clear();
+    }
+    scene.volume = std::move(volume);
+    document.replaceScene(std::move(scene), document.renderSettings(), info, document.volumeAxes());
 }
 
 }  // namespace diaphane::ui

@@ -3,7 +3,8 @@
 // range and anything the loader warned about; for data whose file gives no modality, the one
 // inferred ("Modality: MR (inferred from the value range)") with a choice of another, which
 // applies the preset that suits it (undoable, saved in the project); below it the orientation
-// controls (VolumeAxesWidget) for data that does not say how it lies.
+// controls (VolumeAxesWidget) for data that does not say how it lies. A label map opened as the
+// volume says so, with a choice to show it as labels or as scalar values (showVolumeAs).
 
 #include <QWidget>
 
@@ -25,6 +26,8 @@ public:
     VolumeAxesWidget* axesWidget() const { return axes_; }
     /// The modality choice (hidden when the file gives the modality).
     QComboBox* modalityBox() const { return modality_; }
+    /// Labels or scalar values, for a label map opened as the volume (hidden otherwise).
+    QComboBox* showAsBox() const { return showAs_; }
 
 private:
     void refresh();
@@ -34,6 +37,8 @@ private:
     QLabel* label_;
     QWidget* modalityRow_;
     QComboBox* modality_;
+    QWidget* showAsRow_;
+    QComboBox* showAs_;
     VolumeAxesWidget* axes_;
 };
 

@@ -12,13 +12,16 @@
 
 namespace diaphane::ui {
 
+class SceneDocument;
+
 struct LoadedScene {
     Scene scene;
     RenderSettings settings;
     VolumeInfo info;
 };
 
-/// `current`: the settings in use; the method carries over, crop and clipping do not.
+/// `current`: the settings in use; the method carries over, crop and clipping do not. A label
+/// map (io/LabelMapDetection.h) becomes a label scene, info.labelMapReason saying why.
 LoadedScene sceneFromVolume(const io::LoadedVolume& loaded, const QString& sourcePath,
                             const RenderSettings& current);
 
@@ -31,5 +34,14 @@ VolumeInfo volumeInfo(const io::VolumeMetadata& metadata, const QString& sourceP
 LoadedScene sceneFromLabels(std::shared_ptr<const Volume> labels, const io::LabelTable& table,
                             const VolumeInfo& base, const QString& labelPath,
                             const RenderSettings& current);
+
+}  // namespace diaphane::ui
+
+namespace diaphane::ui {
+
+/// A label map opened as the volume (info().labelMapReason) shown as labels, one material per
+/// label, or as scalar values with the preset that suits its modality: the same voxels, camera,
+/// light and settings. Like opening the data again, it starts a new undo history.
+void showVolumeAs(SceneDocument& document, DataKind kind);
 
 }  // namespace diaphane::ui

@@ -18,6 +18,9 @@ struct VolumeInfo {
     /// when the file said.
     QString inferredModality;
     QString modalityInferredFrom;
+    /// The modality the file itself gives ("" when it gives none and one was inferred). A
+    /// modality other than it (chosen, or inferred) is saved in the project.
+    QString fileModality;
     /// The data is a head (the MR brain preset rather than the body one).
     bool headScan = false;
     QString patient;
@@ -25,6 +28,9 @@ struct VolumeInfo {
     QString series;
     QString units;  ///< of the scalar, "HU" for CT
     DataKind kind = DataKind::Scalar;
+    /// A label map opened as the volume (io/LabelMapDetection.h): why it was taken for one.
+    /// The data panel then offers to show it as labels or as scalar values (showVolumeAs).
+    QString labelMapReason;
     QStringList warnings;  ///< what the loader had to say (downsampled, resampled, ...)
     /// The file gives no anatomical orientation: the axes are assumed (io::VolumeMetadata).
     bool orientationAssumed = false;

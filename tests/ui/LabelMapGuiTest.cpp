@@ -1,0 +1,161 @@
+// A label map opened with File > Open (issue 17): shown as labels, one colour per label, the
+// data panel saying so, with "Show as: Scalar values" to render its numbers instead; the
+// choice is kept in the project. On the real masks of ../shared/data too.
+
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+#include <set>
+
+#include "UiTestSupport.h"
+#include "support/TestSupport.h"
+#include "ui/DataInfoPanel.h"
+#include "ui/MainWindow.h"
+#include "ui/OpenController.h"
+#include "ui/SceneDocument.h"
+#include "ui/ViewportWidget.h"
+
+namespace diaphane::ui {
+namespace {
+
+constexpr int kN = 32;
+
+// Nested shells labelled 1, 2 and 5 in a 0 background, as a uint8 NRRD.
+void writeShells(const QString& file) {
+    QByteArray bytes(
+        "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 32 32 32\n"
+        "spacings: 1 1 1\nencoding: raw\n\n");
+    for (int k = 0; k < kN; ++k)
+        for (int j = 0; j < kN; ++j)
+            for (int i = 0; i < kN; ++i) {
+                const double r = std::sqrt(
+                    double((i - 16) * (i - 16) + (j - 16) * (j - 16) + (k - 16) * (k - 16)));
+                bytes.append(char(r < 5 ? 5 : r < 9 ? 2 : r < 13 ? 1 : 0));
+            }
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+bool openAndWait(MainWindow& window, const QString& path) {
+    QSignalSpy loaded(window.opener(), &OpenController::loaded);
+    QSignalSpy failed(window.opener(), &OpenController::failed);
+    window.opener()->openPath(path);
+    return test::waitFor([&] { return loaded.count() + failed.count() > 0; }) &&
+           loaded.count() == 1;
+}
+
+// Distinct colours (quantised) among the foreground pixels.
+int colours(const QImage& image) {
+    std::set<int> seen;
+    const QRgb bg = image.pixel(0, 0);
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(bg)) + std::abs(qGreen(p) - qGreen(bg)) +
+                    std::abs(qBlue(p) - qBlue(bg)) <
+                40) {
+                continue;
+            }
+            // Hue only: the shading of one label varies in brightness, not in hue.
+            const int hue = QColor(p).hsvHue();
+            if (hue >= 0 && QColor(p).hsvSaturation() > 60) seen.insert(hue / 30);
+        }
+    return int(seen.size());
+}
+
+void chooseShowAs(DataInfoPanel* panel, DataKind kind) {
+    QComboBox* box = panel->showAsBox();
+    const int index = box->findData(int(kind));
+    box->setCurrentIndex(index);
+    emit box->activated(index);
+}
+
+TEST(LabelMapGui, ALabelFileOpensAsLabelsAndCanBeShownAsScalarValues) {
+    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+    auto window = test::showMainWindow(32, QSize(200, 160));
+    ASSERT_TRUE(window);
+    SceneDocument* doc = window->document();
+    DataInfoPanel* panel = window->dataInfoPanel();
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("shells.nrrd"));
+    writeShells(file);
+    ASSERT_TRUE(openAndWait(*window, file));
+
+    EXPECT_EQ(doc->info().kind, DataKind::Labels);
+    EXPECT_TRUE(doc->scene().volume->labelMap);
+    EXPECT_EQ(doc->scene().materials.size(), 3u) << "one material per label";
+    EXPECT_TRUE(panel->text().contains(QStringLiteral("shown as labels (4 integer values")))
+        << panel->text().toStdString();
+    ASSERT_TRUE(panel->showAsBox()->isVisibleTo(panel));
+    EXPECT_EQ(panel->showAsBox()->currentData().toInt(), int(DataKind::Labels));
+    ASSERT_TRUE(test::waitForViewport(window->viewport()));
+    const QImage labels = test::viewportImage(window->viewport());
+    EXPECT_GE(colours(labels), 2) << "the shells in colours of their own";
+    EXPECT_GT(test::foregroundFraction(labels), 0.05);
+
+    // Show as scalar values: a preset over the numbers, the modality choice back.
+    chooseShowAs(panel, DataKind::Scalar);
+    EXPECT_EQ(doc->info().kind, DataKind::Scalar);
+    EXPECT_FALSE(doc->scene().volume->labelMap);
+    EXPECT_TRUE(panel->text().contains(QStringLiteral("shown as scalar values")));
+    EXPECT_EQ(panel->showAsBox()->currentData().toInt(), int(DataKind::Scalar));
+    EXPECT_TRUE(doc->scene().volume->sharesVoxelsWith(*doc->loadedVolume()));
+    ASSERT_TRUE(test::waitForViewport(window->viewport()));
+
+    // Each choice comes back with the project.
+    ASSERT_TRUE(test::saveAndReopen(*window, dir.filePath(QStringLiteral("scalar.diaphane"))));
+    EXPECT_EQ(doc->info().kind, DataKind::Scalar);
+    EXPECT_FALSE(doc->scene().volume->labelMap);
+    // (A project of the scalar view no longer knows the file was taken for labels.)
+    ASSERT_TRUE(openAndWait(*window, file));
+    ASSERT_EQ(doc->info().kind, DataKind::Labels);
+    ASSERT_TRUE(test::saveAndReopen(*window, dir.filePath(QStringLiteral("labels.diaphane"))));
+    EXPECT_EQ(doc->info().kind, DataKind::Labels);
+    EXPECT_TRUE(doc->scene().volume->labelMap);
+    EXPECT_EQ(doc->scene().materials.size(), 3u);
+    ASSERT_TRUE(panel->showAsBox()->isVisibleTo(panel)) << "and the way back to scalar values";
+    chooseShowAs(panel, DataKind::Scalar);
+    EXPECT_FALSE(doc->scene().volume->labelMap);
+}
+
+// The real masks: the seg3d brain-and-skull mask (one label) and the TotalSegmentator map (32
+// labels), each in colours of its labels instead of an opaque dome or scattered fragments.
+TEST(LabelMapGui, RealMasksOpenAsLabels) {
+    if (!test::haveDisplay()) GTEST_SKIP() << "no X display: run under xvfb-run -a";
+    const auto root = diaphane::test::testDataRoot();
+    if (!root) GTEST_SKIP() << "no ../shared/data (set DIAPHANE_TEST_DATA)";
+    const QDir data(QString::fromStdString(*root));
+    const QString files[] = {data.filePath(QStringLiteral("seg3d_tooth_and_masks/BrainSkull.nrrd")),
+                             data.filePath(QStringLiteral("totalseg_example/example_seg.nii.gz"))};
+    auto window = test::showMainWindow(32, QSize(320, 260));
+    ASSERT_TRUE(window);
+    SceneDocument* doc = window->document();
+    for (const QString& file : files) {
+        if (!QFileInfo::exists(file)) {
+            std::printf("[ label map ] skipped: %s is absent\n", qPrintable(file));
+            continue;
+        }
+        ASSERT_TRUE(openAndWait(*window, file)) << file.toStdString();
+        EXPECT_EQ(doc->info().kind, DataKind::Labels) << file.toStdString();
+        EXPECT_TRUE(doc->scene().volume->labelMap);
+        EXPECT_FALSE(doc->scene().materials.empty());
+        EXPECT_TRUE(window->dataInfoPanel()->text().contains(QStringLiteral("shown as labels")));
+        ASSERT_TRUE(test::waitForViewport(window->viewport(), 600000));
+        const QImage image = test::viewportImage(window->viewport());
+        EXPECT_GT(test::foregroundFraction(image), 0.05) << file.toStdString();
+        std::printf("[ label map ] %s: %zu materials, %d hues, %s\n", qPrintable(file),
+                    doc->scene().materials.size(), colours(image),
+                    qPrintable(window->frameStatus()));
+        test::screenshot(QStringLiteral("label-map-") + QFileInfo(file).baseName());
+    }
+}
+
+}  // namespace
+}  // namespace diaphane::ui
