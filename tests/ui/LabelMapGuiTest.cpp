@@ -11,7 +11,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
-#include <set>
+#include <map>
+#include <tuple>
 
 #include "UiTestSupport.h"
 #include "support/TestSupport.h"
@@ -51,9 +52,9 @@ bool openAndWait(MainWindow& window, const QString& path) {
            loaded.count() == 1;
 }
 
-// Distinct colours (quantised) among the foreground pixels.
-int colours(const QImage& image) {
-    std::set<int> seen;
+// Hues (30-degree bins) of the saturated foreground pixels, with how many pixels fall in each.
+std::map<int, int> hues(const QImage& image) {
+    std::map<int, int> seen;
     const QRgb bg = image.pixel(0, 0);
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
@@ -63,11 +64,26 @@ int colours(const QImage& image) {
                 40) {
                 continue;
             }
-            // Hue only: the shading of one label varies in brightness, not in hue.
-            const int hue = QColor(p).hsvHue();
-            if (hue >= 0 && QColor(p).hsvSaturation() > 60) seen.insert(hue / 30);
+            const QColor c(p);
+            if (c.hsvHue() >= 0 && c.hsvSaturation() > 60) ++seen[c.hsvHue() / 30];
         }
-    return int(seen.size());
+    return seen;
+}
+
+// The commonest hue bin of the foreground (-1: none saturated).
+int dominantHue(const QImage& image) {
+    int best = -1, most = 0;
+    for (const auto& [bin, n] : hues(image)) {
+        if (n > most) std::tie(best, most) = std::tie(bin, n);
+    }
+    return best;
+}
+
+int hueBin(glm::vec3 linear) {
+    return QColor::fromRgbF(std::pow(linear.r, 1 / 2.2f), std::pow(linear.g, 1 / 2.2f),
+                            std::pow(linear.b, 1 / 2.2f))
+               .hsvHue() /
+           30;
 }
 
 void chooseShowAs(DataInfoPanel* panel, DataKind kind) {
@@ -97,8 +113,12 @@ TEST(LabelMapGui, ALabelFileOpensAsLabelsAndCanBeShownAsScalarValues) {
     EXPECT_EQ(panel->showAsBox()->currentData().toInt(), int(DataKind::Labels));
     ASSERT_TRUE(test::waitForViewport(window->viewport()));
     const QImage labels = test::viewportImage(window->viewport());
-    EXPECT_GE(colours(labels), 2) << "the shells in colours of their own";
+    // The outer shell (label 1) hides the others: the view is in its colour.
+    const int labelHue = hueBin(doc->scene().materials.front().color);
+    EXPECT_LE(std::abs(dominantHue(labels) - labelHue), 1)
+        << "view hue bin " << dominantHue(labels) << ", label 1's " << labelHue;
     EXPECT_GT(test::foregroundFraction(labels), 0.05);
+    test::screenshot(QStringLiteral("label-map-shells-as-labels"));
 
     // Show as scalar values: a preset over the numbers, the modality choice back.
     chooseShowAs(panel, DataKind::Scalar);
@@ -108,6 +128,9 @@ TEST(LabelMapGui, ALabelFileOpensAsLabelsAndCanBeShownAsScalarValues) {
     EXPECT_EQ(panel->showAsBox()->currentData().toInt(), int(DataKind::Scalar));
     EXPECT_TRUE(doc->scene().volume->sharesVoxelsWith(*doc->loadedVolume()));
     ASSERT_TRUE(test::waitForViewport(window->viewport()));
+    test::screenshot(QStringLiteral("label-map-shells-as-scalar-values"));
+    EXPECT_NE(dominantHue(test::viewportImage(window->viewport())), dominantHue(labels))
+        << "the numbers under a preset, not label 1's colour";
 
     // Each choice comes back with the project.
     ASSERT_TRUE(test::saveAndReopen(*window, dir.filePath(QStringLiteral("scalar.diaphane"))));
@@ -150,8 +173,8 @@ TEST(LabelMapGui, RealMasksOpenAsLabels) {
         ASSERT_TRUE(test::waitForViewport(window->viewport(), 600000));
         const QImage image = test::viewportImage(window->viewport());
         EXPECT_GT(test::foregroundFraction(image), 0.05) << file.toStdString();
-        std::printf("[ label map ] %s: %zu materials, %d hues, %s\n", qPrintable(file),
-                    doc->scene().materials.size(), colours(image),
+        std::printf("[ label map ] %s: %zu materials, %zu hues, %s\n", qPrintable(file),
+                    doc->scene().materials.size(), hues(image).size(),
                     qPrintable(window->frameStatus()));
         test::screenshot(QStringLiteral("label-map-") + QFileInfo(file).baseName());
     }
