@@ -136,7 +136,8 @@ TEST(LabelMapGui, ALabelFileOpensAsLabelsAndCanBeShownAsScalarValues) {
     ASSERT_TRUE(test::saveAndReopen(*window, dir.filePath(QStringLiteral("scalar.diaphane"))));
     EXPECT_EQ(doc->info().kind, DataKind::Scalar);
     EXPECT_FALSE(doc->scene().volume->labelMap);
-    // (A project of the scalar view no longer knows the file was taken for labels.)
+    ASSERT_TRUE(panel->showAsBox()->isVisibleTo(panel)) << "and the way back to labels";
+    EXPECT_EQ(panel->showAsBox()->currentData().toInt(), int(DataKind::Scalar));
     ASSERT_TRUE(openAndWait(*window, file));
     ASSERT_EQ(doc->info().kind, DataKind::Labels);
     ASSERT_TRUE(test::saveAndReopen(*window, dir.filePath(QStringLiteral("labels.diaphane"))));

@@ -12,6 +12,7 @@
 #include "core/Error.h"
 #include "core/ProjectScene.h"
 #include "export/ProjectVolume.h"
+#include "io/LabelMapDetection.h"
 #include "io/LoadCancelled.h"
 #include "io/SceneBuilder.h"
 #include "io/VolumeFormat.h"
@@ -390,7 +391,15 @@ void ProjectController::finishLoad() {
     if (!d.labelsPath.empty()) {
         info.kind = DataKind::Labels;
         info.units = tr("label");
-        if (d.labelsPath == d.path) info.labelMapReason = tr("the project shows it as labels");
+    }
+    // A label map opened as the volume, shown as labels or as its values: Show as offers both.
+    if (r.scene.volume && d.kind != ProjectDataSource::Kind::Phantom &&
+        (d.labelsPath.empty() || d.labelsPath == d.path)) {
+        const io::LabelMapEvidence labels = io::detectLabelMap(*r.scene.volume, r.metadata);
+        if (labels.isLabelMap) info.labelMapReason = q(labels.reason);
+        if (!d.labelsPath.empty() && info.labelMapReason.isEmpty()) {
+            info.labelMapReason = tr("the project shows it as labels");
+        }
     }
     // A shipped example opens as an untitled project made from it: Save asks where to save
     // and never overwrites the shipped file (nor fails on a read-only install).

@@ -61,9 +61,13 @@ double changingPairs(const Volume& v, float background) {
 }  // namespace
 
 LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
+    if (!loaded.volume) return {};
+    return detectLabelMap(*loaded.volume, loaded.metadata);
+}
+
+LabelMapEvidence detectLabelMap(const Volume& v, const VolumeMetadata& metadata) {
     LabelMapEvidence out;
-    if (!loaded.volume || loaded.volume->isColor() || loaded.volume->empty()) return out;
-    const Volume& v = *loaded.volume;
+    if (v.isColor() || v.empty()) return out;
     std::vector<std::size_t> count(kMaxLabelValue + 1, 0);
     int distinct = 0;
     const std::size_t n = v.voxelCount();
@@ -81,8 +85,8 @@ LabelMapEvidence detectLabelMap(const LoadedVolume& loaded) {
     if (distinct < 2) return out;  // an empty (constant) volume has nothing to label
     out.labels = distinct;
     const std::string values = std::to_string(distinct) + " integer values";
-    std::vector<std::string> hints = loaded.metadata.headerHints;
-    hints.push_back(loaded.metadata.seriesDescription);
+    std::vector<std::string> hints = metadata.headerHints;
+    hints.push_back(metadata.seriesDescription);
     hints.push_back(v.description);
     if (namesALabelMap(hints)) {
         out.isLabelMap = true;

@@ -30,5 +30,7 @@ struct LabelMapEvidence {
 
 /// Examines the loaded volume (stops early at the first value that cannot be a label).
 LabelMapEvidence detectLabelMap(const LoadedVolume& loaded);
+/// The same for a volume and the metadata it was loaded with (a project reopened).
+LabelMapEvidence detectLabelMap(const Volume& volume, const VolumeMetadata& metadata);
 
 }  // namespace diaphane::io
