@@ -85,7 +85,15 @@ Scene loadScene(const Args& args, std::optional<std::size_t> memoryBudgetBytes) 
     }
     // Warnings only once the scene is complete, so a failure stays one line.
     printWarnings(loaded);
-    if (!loaded.metadata.modalityInferredFrom.empty()) {
+    if (!built.emptyWarning.empty()) {
+        std::fprintf(stderr, "diaphane-cli: warning: %s\n", built.emptyWarning.c_str());
+    }
+    if (!built.labelMapReason.empty()) {
+        std::fprintf(stderr,
+                     "diaphane-cli: a label map (%s): shown as labels, one colour per label; "
+                     "--preset NAME shows the values\n",
+                     built.labelMapReason.c_str());
+    } else if (!loaded.metadata.modalityInferredFrom.empty()) {
         std::fprintf(stderr, "diaphane-cli: modality %s (inferred from %s): preset %s\n",
                      modalityTitle(loaded.metadata.modality).c_str(),
                      loaded.metadata.modalityInferredFrom.c_str(), built.preset.c_str());

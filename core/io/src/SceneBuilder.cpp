@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "NumberText.h"
 #include "core/Error.h"
 #include "core/Presets.h"
+#include "io/LabelMapDetection.h"
 #include "io/LabelVolume.h"
 
 namespace diaphane::io {
@@ -41,14 +43,18 @@ RenderSettings defaultRenderSettings() {
     return s;
 }
 
-ModalityHints modalityHints(const LoadedVolume& loaded) {
+ModalityHints modalityHints(const VolumeMetadata& metadata, const Volume& volume) {
     ModalityHints hints;
-    hints.units = loaded.metadata.units;
-    hints.text = loaded.metadata.headerHints;
-    hints.text.push_back(loaded.metadata.seriesDescription);
-    hints.text.push_back(loaded.metadata.studyDescription);
-    hints.text.push_back(loaded.volume->description);
+    hints.units = metadata.units;
+    hints.text = metadata.headerHints;
+    hints.text.push_back(metadata.seriesDescription);
+    hints.text.push_back(metadata.studyDescription);
+    hints.text.push_back(volume.description);
     return hints;
+}
+
+ModalityHints modalityHints(const LoadedVolume& loaded) {
+    return modalityHints(loaded.metadata, *loaded.volume);
 }
 
 std::string suitedPreset(const LoadedVolume& loaded) {
@@ -57,7 +63,14 @@ std::string suitedPreset(const LoadedVolume& loaded) {
     return choosePreset(*loaded.volume, loaded.metadata.modality, head);
 }
 
-BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset) {
+BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset, bool asScalar) {
+    if (preset.empty() && !asScalar) {
+        if (const LabelMapEvidence labels = detectLabelMap(loaded); labels.isLabelMap) {
+            BuiltScene out = buildLabelScene(loaded.volume, LabelTable{});
+            out.labelMapReason = labels.reason;
+            return out;
+        }
+    }
     BuiltScene out;
     out.preset = preset.empty() ? suitedPreset(loaded) : preset;
     const auto& names = presetNames();
@@ -75,9 +88,26 @@ BuiltScene buildScene(const LoadedVolume& loaded, const std::string& preset) {
     }
     out.scene.volume = loaded.volume;
     out.scene.materials = presetMaterials(out.preset, *loaded.volume);
+    out.emptyWarning = presetShowsNothing(*loaded.volume, out.scene.materials, out.preset);
     frameAndLight(out.scene);
     out.settings = defaultRenderSettings();
     return out;
+}
+
+std::string presetShowsNothing(const Volume& volume, const std::vector<Material>& materials,
+                               const std::string& preset) {
+    if (volume.isColor() || volume.empty()) return {};
+    const glm::dvec2 range = volume.valueRange();
+    std::string bands;
+    for (const Material& m : materials) {
+        if (!m.visible || m.opacity <= 0.0f) continue;
+        if (m.lower - 0.5 * m.edge <= range.y && m.upper + 0.5 * m.edge >= range.x) return {};
+        bands += (bands.empty() ? "" : ", ") + m.name + " " + numberText(m.lower) + " .. " +
+                 numberText(m.upper);
+    }
+    return "preset " + preset + " shows nothing of this volume: its values lie in " +
+           numberText(range.x) + " .. " + numberText(range.y) + ", outside every material (" +
+           bands + "); choose another preset or edit the materials";
 }
 
 BuiltScene buildLabelScene(std::shared_ptr<const Volume> labels, const LabelTable& table) {
