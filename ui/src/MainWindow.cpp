@@ -404,7 +404,6 @@ void MainWindow::createStatusBar() {
         }
         const QString quality = frameQuality(f);
         const std::string_view name = methodName(f.method);
-        if (!f.gpuLighting.isEmpty()) quality += QStringLiteral(", ") + f.gpuLighting;
         frameLabel_->setText(tr("%1: %2 ms, %3 x %4, %5")
                                  .arg(QString::fromUtf8(name.data(), int(name.size())))
                                  .arg(f.renderMs, 0, 'f', 0)

@@ -17,16 +17,21 @@ QString frameQuality(const RenderedFrame& f) {
     auto tr = [](const char* text) { return QCoreApplication::translate("FrameQuality", text); };
     // A cancelled coarse frame stays coarse: say so, and that no refinement comes.
     const QString more = f.cancelled ? tr(", cancelled") : f.refining ? tr(", refining") : "";
-    if (f.preview) return tr("preview");
-    if (f.samplesPerPixel > 0) return tr("%1 samples/pixel").arg(f.samplesPerPixel) + more;
-    if (f.refining || f.cancelled) {
-        // A cancelled frame of the state before the edit has no coarse level of its own.
-        const bool coarse = f.refining || !f.fluencePlan.isEmpty() || f.lightVolumeDownsample > 0;
-        if (!coarse) return tr("earlier image") + more;
-        if (f.method == Method::Fluence) return tr("coarse fluence") + more;
-        return tr("coarse light volume (1/%1)").arg(f.lightVolumeDownsample) + more;
-    }
-    return tr("full quality");
+    const QString image = [&] {
+        if (f.preview) return tr("preview");
+        if (f.samplesPerPixel > 0) return tr("%1 samples/pixel").arg(f.samplesPerPixel) + more;
+        if (f.refining || f.cancelled) {
+            // A cancelled frame of the state before the edit has no coarse level of its own.
+            const bool coarse =
+                f.refining || !f.fluencePlan.isEmpty() || f.lightVolumeDownsample > 0;
+            if (!coarse) return tr("earlier image") + more;
+            if (f.method == Method::Fluence) return tr("coarse fluence") + more;
+            return tr("coarse light volume (1/%1)").arg(f.lightVolumeDownsample) + more;
+        }
+        return tr("full quality");
+    }();
+    // A light volume the GPU built for the frame: what its stages took.
+    return f.gpuLighting.isEmpty() ? image : image + QStringLiteral(", ") + f.gpuLighting;
 }
 
 }  // namespace diaphane::ui
