@@ -17,6 +17,7 @@ add_library(diaphane_core STATIC
     src/FluenceGrid.cpp
     src/FluencePlan.cpp
     src/FluenceSolver.cpp
+    src/GradientVolume.cpp
     src/Histogram.cpp
     src/Image.cpp
     src/IntensityProjection.cpp

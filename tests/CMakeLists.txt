@@ -19,6 +19,7 @@ add_executable(core_tests
     core/CutMaskTest.cpp
     core/DiscreteOrdinatesTest.cpp
     core/FluenceSolverTest.cpp
+    core/GradientVolumeTest.cpp
     core/ImageMetricsTest.cpp
     core/ImageTest.cpp
     core/IntensityProjectionTest.cpp

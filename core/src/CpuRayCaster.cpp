@@ -1,6 +1,7 @@
 #include "core/CpuRayCaster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -16,6 +17,8 @@ namespace diaphane {
 namespace {
 
 constexpr int kTileSize = 16;
+// Directional lights a ray shades inline with per-ray half vectors (more: through shade()).
+constexpr std::size_t kMaxInlineLights = 4;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A segment this close to the step (relative) is a whole step: the table's opacity holds.
 constexpr double kWholeStep = 1e-9;
@@ -34,15 +37,14 @@ float specularPower(float x) {
 }
 
 // Blinn-Phong S on a world-space gradient g (scalar units per mm), blended with 1 where the
-// gradient is weak; the normal faces the eye.
-float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye) {
+// gradient is weak; the normal faces the eye. h: the half vector normalize(toLight + toEye).
+float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye, glm::vec3 h) {
     const float mag = glm::length(g);
     const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, mag);
     if (w <= 0.0f) return 1.0f;
     glm::vec3 n = -g / mag;
     if (glm::dot(n, toEye) < 0.0f) n = -n;
     const float diffuse = std::max(0.0f, glm::dot(n, toLight));
-    const glm::vec3 h = glm::normalize(toLight + toEye);
     const float spec = specularPower(std::max(0.0f, glm::dot(n, h)));
     const float s = raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec;
     return (1.0f - w) + w * s;
@@ -93,6 +95,14 @@ struct CpuRayCaster::Frame {
     bool directionalOnly = false;
     /// With directionalOnly: ambient + the lights' radiance, what `unlit` multiplies the albedo by.
     glm::vec3 unlitGain{0.0f};
+    /// unlit, directional lights only: a sample's light is albedo x unlitGain.
+    bool unlitInline = false;
+    /// phong, at most kMaxInlineLights lights, all directional: castRay shades in line with the
+    /// half vectors of its ray (what shade() computes per sample and light).
+    bool phongInline = false;
+    std::vector<glm::vec3> toLights;   ///< with phongInline: per light, as shade() rounds it
+    std::vector<glm::vec3> radiances;  ///< with phongInline: per light
+    const GradientVolume* gradients = nullptr;  ///< the prepared gradients (phong), or null
 };
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
@@ -103,9 +113,14 @@ float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, d
 float CpuRayCaster::phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight,
                           glm::vec3 toEye) const {
     // Single precision throughout, as the shader (phong.glsl).
-    const glm::vec3 g =
-        frame.gradientToWorld * shadingGradient(p_.sampler(), p_.classification(), voxel);
-    return phongFromGradient(g, toLight, toEye);
+    return phongFromGradient(worldGradient(frame, voxel), toLight, toEye,
+                             glm::normalize(toLight + toEye));
+}
+
+glm::vec3 CpuRayCaster::worldGradient(const Frame& frame, glm::vec3 voxel) const {
+    const glm::vec3 g = frame.gradients ? frame.gradients->gradient(p_.sampler(), voxel)
+                                        : shadingGradient(p_.sampler(), p_.classification(), voxel);
+    return frame.gradientToWorld * g;
 }
 
 glm::vec3 CpuRayCaster::shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world,
@@ -181,13 +196,33 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
     double denseSigma = 0.0;  // sigma_t of the last segment if it was split into parts
     double next = t0 + double(jitter) * ds;
     if (next <= t0) next = t0 + ds;
+    // phong in line: the half vectors of this ray.
+    std::array<glm::vec3, kMaxInlineLights> halfVectors{};
+    if (frame.phongInline) {
+        for (std::size_t li = 0; li < frame.toLights.size(); ++li) {
+            halfVectors[li] = glm::normalize(frame.toLights[li] + toEye);
+        }
+    }
+    const glm::vec3 ambient = p_.lighting().ambient;
     // Shades the sample at voxel q (ray parameter t) and composites it with opacity alpha.
     const auto composite = [&](glm::vec3 q, double t, glm::vec3 albedo, int material,
                                double alpha) {
         if (sampler.hasColor()) albedo *= sampler.color(q);
-        const glm::dvec3 world = ray.origin + t * ray.direction;
-        const glm::vec3 scattered =
-            shade(frame, q, world, toEye, albedo, material, T, r.stats.templates);
+        glm::vec3 scattered;
+        if (frame.unlitInline) {
+            scattered = albedo * frame.unlitGain;
+        } else if (frame.phongInline) {
+            // shade()'s sums in its order, without the per-sample light and half vector.
+            const glm::vec3 g = worldGradient(frame, q);
+            scattered = albedo * ambient;
+            for (std::size_t li = 0; li < frame.toLights.size(); ++li) {
+                const float S = phongFromGradient(g, frame.toLights[li], toEye, halfVectors[li]);
+                scattered += frame.radiances[li] * (albedo * S);
+            }
+        } else {
+            const glm::dvec3 world = ray.origin + t * ray.direction;
+            scattered = shade(frame, q, world, toEye, albedo, material, T, r.stats.templates);
+        }
         C += (T * alpha) * glm::dvec3(scattered);
         T *= 1.0 - alpha;
     };
@@ -335,6 +370,16 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
         frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
         frame.unlitGain += light.radiance();
     }
+    frame.unlitInline = settings.method == Method::Unlit && frame.directionalOnly;
+    frame.phongInline = settings.method == Method::Phong && frame.directionalOnly &&
+                        p_.lighting().lights.size() <= kMaxInlineLights;
+    if (frame.phongInline) {
+        for (const Light& light : p_.lighting().lights) {
+            frame.toLights.push_back(glm::vec3(light.direction));
+            frame.radiances.push_back(light.radiance());
+        }
+    }
+    if (settings.method == Method::Phong) frame.gradients = p_.gradients();
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];

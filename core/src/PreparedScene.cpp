@@ -47,6 +47,7 @@ void PreparedScene::setVolume(std::shared_ptr<const Volume> volume) {
     coarseFluence_ = {};
     majorants_.reset();
     blocks_ = {};
+    gradients_ = {};
     sampler_ = {};
     volume_ = std::move(volume);
     sampler_ = VolumeSampler(*volume_);
@@ -105,6 +106,9 @@ bool PreparedScene::current(const Scene& scene, const RenderSettings& settings) 
     if (classification_.tabulatedStepMm() != settings.stepFactor * referenceStep_) return false;
     const MethodInfo& m = methodInfo(settings.method);
     if (m.needsTemplates && !templatesCurrent_) return false;
+    if (settings.method == Method::Phong && gradients_.empty() && !sampler_.isLabelMap()) {
+        return false;
+    }
     if (!m.rayCast && (!majorants_ || majorantSerial_ != serials_.classification)) return false;
     if (m.needsFluence && !fluenceComplete(settings)) return false;
     return !m.needsLightVolume || lightVolumeComplete(settings);
@@ -138,6 +142,10 @@ PrepareResult PreparedScene::prepare(const Scene& scene, const RenderSettings& s
     const double stepMm = settings.stepFactor * referenceStep_;
     if (classification_.tabulatedStepMm() != stepMm) classification_.tabulateStep(stepMm);
     const MethodInfo& method = methodInfo(settings.method);
+    if (settings.method == Method::Phong && options.gradients && gradients_.empty() &&
+        !sampler_.isLabelMap()) {
+        gradients_ = GradientVolume(sampler_, settings.threads);
+    }
     // Templates only for methods that read them (the light volume reads them too).
     if (method.needsTemplates && !templatesCurrent_) updateTemplates(result);
     if (!method.rayCast && majorantSerial_ != serials_.classification) {
@@ -332,6 +340,7 @@ DerivedBytes PreparedScene::derivedBytes() const {
     DerivedBytes b;
     b.sampler = sampler_.bytes();
     b.blocks = std::size_t(blocks_.blockCount()) * sizeof(glm::vec2) + blockVisible_.size();
+    b.gradients = gradients_.bytes();
     if (const auto set = templates_.current()) {
         for (const auto& m : set->perMaterial) {
             if (m) b.templates += m->floatBytes() + m->packedBytes();

@@ -50,6 +50,8 @@ private:
     glm::vec3 shade(const Frame& frame, glm::vec3 voxel, glm::dvec3 world, glm::vec3 toEye,
                     glm::vec3 albedo, int material, double rayT, TemplateStats& stats) const;
     float phong(const Frame& frame, glm::vec3 voxel, glm::vec3 toLight, glm::vec3 toEye) const;
+    /// The shading gradient at a sample in world space (scalar units per mm).
+    glm::vec3 worldGradient(const Frame& frame, glm::vec3 voxel) const;
 
     const PreparedScene& p_;
 };

@@ -24,6 +24,7 @@
 #include "core/BlockGrid.h"
 #include "core/Classification.h"
 #include "core/FluenceSolver.h"
+#include "core/GradientVolume.h"
 #include "core/Histogram.h"
 #include "core/LightVolume.h"
 #include "core/MajorantGrid.h"
@@ -44,6 +45,9 @@ struct PrepareOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// Light-volume progress, 0 to 1, called on the preparing thread.
     std::function<void(double fraction)> progress;
+    /// Build the CPU caster's gradient volume for a method that shades from gradients (phong);
+    /// a GPU renderer, which takes its own differences, may turn it off.
+    bool gradients = true;
 };
 
 /// What one prepare() did.
@@ -79,8 +83,9 @@ struct DerivedBytes {
     std::size_t majorants = 0;    ///< the path tracer's majorant grid
     std::size_t lightVolume = 0;  ///< light volumes, fine and coarse
     std::size_t fluence = 0;      ///< solved fluence (S_c and swept transmittance), both levels
+    std::size_t gradients = 0;    ///< per-voxel central differences (GradientVolume)
     std::size_t total() const {
-        return sampler + blocks + templates + majorants + lightVolume + fluence;
+        return sampler + blocks + templates + majorants + lightVolume + fluence + gradients;
     }
 };
 
@@ -119,6 +124,9 @@ public:
     const Volume& volume() const { return *volume_; }
     const VolumeSampler& sampler() const { return sampler_; }
     const BlockGrid& blocks() const { return blocks_; }
+    /// The per-voxel gradients, built by a prepare() for phong on scalar data; null before (and
+    /// for label maps, whose shading gradient is a label's indicator).
+    const GradientVolume* gradients() const { return gradients_.empty() ? nullptr : &gradients_; }
     /// Per block of blocks(): 1 when the classification makes something in it visible.
     const std::vector<std::uint8_t>& blockVisibility() const { return blockVisible_; }
     const Histogram& histogram() const { return histogram_; }
@@ -193,6 +201,7 @@ private:
     std::shared_ptr<const Volume> volume_;
     VolumeSampler sampler_;
     BlockGrid blocks_;
+    GradientVolume gradients_;
     std::vector<std::uint8_t> blockVisible_;
     Histogram histogram_;
     double referenceStep_ = 1.0;
