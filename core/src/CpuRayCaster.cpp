@@ -50,31 +50,34 @@ float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye, glm::ve
     return (1.0f - w) + w * s;
 }
 
-// The block of the grid holding voxel-space point p (clamped to the grid).
-glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p) {
+// The block of the grid holding voxel-space point p (clamped to the grid). blockShift:
+// log2 of the block size when it is a power of two (a shift instead of a division), else -1.
+glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p, int blockShift) {
     const int bs = blocks.blockSize();
     const glm::ivec3 bdims = blocks.blockDims();
     glm::ivec3 block;
     for (int ax = 0; ax < 3; ++ax) {
         const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
-        block[ax] = std::min(cell / bs, bdims[ax] - 1);
+        block[ax] = std::min(blockShift >= 0 ? cell >> blockShift : cell / bs, bdims[ax] - 1);
     }
     return block;
 }
 
 // Where the ray o + t d leaves `block` (t, at most tEnd); the grid's outer faces reach to
-// infinity, so clamped points stay in their edge block.
-double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec3 block,
-                  double tEnd) {
+// infinity, so clamped points stay in their edge block. invD: 1 / d per axis (d != 0).
+double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::dvec3 invD,
+                  glm::ivec3 block, double tEnd) {
     const int bs = blocks.blockSize();
     const glm::ivec3 bdims = blocks.blockDims();
     double tExit = tEnd;
     for (int ax = 0; ax < 3; ++ax) {
-        if (d[ax] == 0.0) continue;
-        const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
-        const double hi = block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
-        const double face = d[ax] > 0.0 ? hi : lo;
-        if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
+        if (d[ax] > 0.0) {
+            if (block[ax] < bdims[ax] - 1) {
+                tExit = std::min(tExit, (double((block[ax] + 1) * bs) - o[ax]) * invD[ax]);
+            }
+        } else if (d[ax] < 0.0 && block[ax] > 0) {
+            tExit = std::min(tExit, (double(block[ax] * bs) - o[ax]) * invD[ax]);
+        }
     }
     return tExit;
 }
@@ -103,6 +106,7 @@ struct CpuRayCaster::Frame {
     std::vector<glm::vec3> toLights;   ///< with phongInline: per light, as shade() rounds it
     std::vector<glm::vec3> radiances;  ///< with phongInline: per light
     const GradientVolume* gradients = nullptr;  ///< the prepared gradients (phong), or null
+    int blockShift = -1;  ///< log2 of the block size when a power of two, else -1
 };
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
@@ -179,7 +183,10 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
     if (!clipRayToVolume(o, d, sampler.dims(), t0, t1)) return r;
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
     if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
+    const glm::dvec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0,
+                          d.z != 0.0 ? 1.0 / d.z : 0.0);
     const double ds = frame.stepMm;
+    const double invDs = 1.0 / ds;
     const glm::ivec3 dims = sampler.dims();
     double blockExit = -kInf;  // where the ray leaves the block the last sample fell in
     bool blockVisible = true;
@@ -250,9 +257,9 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
         if (s.emptySpaceSkipping) {
             // The block is looked up once per block the ray enters, not once per sample.
             if (tm >= blockExit) {
-                const glm::ivec3 block = blockAt(blocks, dims, p);
+                const glm::ivec3 block = blockAt(blocks, dims, p, frame.blockShift);
                 blockVisible = blockVisibility[std::size_t(blocks.blockIndex(block))] != 0;
-                blockExit = blockExitT(blocks, o, d, block, t1);
+                blockExit = blockExitT(blocks, o, d, invD, block, t1);
             }
             if (!blockVisible) {
                 ++skipped;
@@ -261,7 +268,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter,
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
                 if (blockExit > next) {
-                    const double n = std::floor((blockExit - next) / ds);
+                    const double n = std::floor((blockExit - next) * invDs);
                     a = next + n * ds;
                     next = a + ds;
                 } else {
@@ -369,6 +376,11 @@ Image CpuRayCaster::render(const Camera& camera, int width, int height,
     for (const Light& light : p_.lighting().lights) {
         frame.directionalOnly = frame.directionalOnly && light.type == LightType::Directional;
         frame.unlitGain += light.radiance();
+    }
+    const int bs = p_.blocks().blockSize();
+    if (bs > 0 && (bs & (bs - 1)) == 0) {
+        frame.blockShift = 0;
+        while ((1 << frame.blockShift) < bs) ++frame.blockShift;
     }
     frame.unlitInline = settings.method == Method::Unlit && frame.directionalOnly;
     frame.phongInline = settings.method == Method::Phong && frame.directionalOnly &&
