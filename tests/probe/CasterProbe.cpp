@@ -3,13 +3,18 @@
 // hold). A measuring tool for issue 16's per-step gains, not a test.
 //
 //   xvfb-run -a caster_probe [--size N] [--frames N] [--threads N] [--scenes lidc,cthead,...]
-//                            [--no-vtk] [--resample 512]
+//                            [--no-vtk] [--resample 512] [--methods unlit,phong]
+//                            [--no-gradients]
 //
 // Prints per scene and method: our median ms, VTK's median ms, the median of per-frame ratios
 // ours / VTK (unlit against vtk-cpu, phong against vtk-cpu-shaded), and the samples per ray.
+// With --no-vtk it prints our median wall and process CPU time per frame instead (CPU time
+// summed over threads: for A/B comparisons of two builds while others load the machine).
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -23,10 +28,22 @@
 using namespace diaphane;
 using namespace diaphane::bench;
 
+namespace {
+
+/// CPU time of the whole process (every thread), ms: under load it moves less than wall time.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     int size = 512, frames = 9, threads = 2, resample = 0;
     bool vtk = true;
-    std::vector<std::string> only;
+    PrepareOptions prepareOptions;
+    std::vector<std::string> only, methods = {"unlit", "phong"};
     std::string outDir;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -41,6 +58,10 @@ int main(int argc, char** argv) {
             only = splitCommaList(next());
         else if (a == "--no-vtk")
             vtk = false;
+        else if (a == "--no-gradients")
+            prepareOptions.gradients = false;
+        else if (a == "--methods")
+            methods = splitCommaList(next());
         else if (a == "--resample")
             resample = std::atoi(next().c_str());
         else if (a == "--out")
@@ -65,6 +86,7 @@ int main(int argc, char** argv) {
         RenderSettings s;
         s.threads = threads;
         s.method = Method::Unlit;
+        if (std::getenv("PROBE_NO_SKIP")) s.emptySpaceSkipping = false;
         prepared.prepare(scene, s);
         const CpuRayCaster caster(prepared);
         const double stepMm = s.stepFactor * scene.referenceStepMm();
@@ -72,7 +94,14 @@ int main(int argc, char** argv) {
         std::printf("%s %dx%dx%d at %dx%d, %d threads\n", bs.id.c_str(), d.x, d.y, d.z, size, size,
                     threads);
         for (Method m : {Method::Unlit, Method::Phong}) {
+            if (std::find(methods.begin(), methods.end(), methodName(m)) == methods.end()) continue;
             s.method = m;
+            prepared.prepare(scene, s, prepareOptions);  // phong: the gradient volume
+            if (m == Method::Phong && prepared.gradients()) {
+                std::printf("  gradient volume %.1f MiB (%s)\n",
+                            double(prepared.gradients()->bytes()) / (1024.0 * 1024.0),
+                            prepared.gradients()->exact() ? "exact" : "quantised");
+            }
             RayCastStats st;
             const Image img = caster.render(scene.camera, size, size, s, &st);
             if (!outDir.empty()) {
@@ -81,10 +110,18 @@ int main(int argc, char** argv) {
             }
             auto ours = [&](int f) { caster.render(movedCamera(scene.camera, f), size, size, s); };
             const double spr = double(st.samples) / (double(size) * size);
+            const double skipped = double(st.skippedBlocks) / (double(size) * size);
             if (!vtk) {
-                const Timing t = timeFrames(frames, ours);
-                std::printf("  %-6s ours %8.1f ms  samples/pixel %.1f\n",
-                            std::string(methodName(m)).c_str(), t.median(), spr);
+                Timing cpu;
+                const Timing t = timeFrames(frames, [&](int f) {
+                    const double c0 = processCpuMs();
+                    ours(f);
+                    cpu.ms.push_back(processCpuMs() - c0);
+                });
+                std::printf(
+                    "  %-6s ours %8.1f ms  cpu %8.1f ms  samples/pixel %.1f  skipped blocks/pixel "
+                    "%.1f\n",
+                    std::string(methodName(m)).c_str(), t.median(), cpu.median(), spr, skipped);
                 continue;
             }
             VtkPeer peer(scene, prepared.classification(), size, size, VtkMapper::Cpu,
