@@ -1,8 +1,8 @@
 #pragma once
 // Everything a renderer needs that is derived from a scene, in one object: the volume's sampler
-// and block grid, the classification table, block visibility, the templates of the visible
-// materials, the path tracer's majorants, the light volume and the solved fluence at each level
-// (coarse and fine).
+// and block grid, the gradient volume (phong), the classification table, block visibility, the
+// templates of the visible materials, the path tracer's majorants, the light volume and the
+// solved fluence at each level (coarse and fine).
 // prepare() brings it up to date for a Scene and RenderSettings, doing only the work the change
 // requires (a camera move: nothing; a light change: the light volume; a material edit: the
 // table, the visibility, the changed templates and the light-volume cells it reaches); it runs
