@@ -1,9 +1,11 @@
 #include "core/CpuRayCaster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "core/Check.h"
 #include "core/Error.h"
@@ -17,6 +19,8 @@ namespace diaphane {
 namespace {
 
 constexpr int kTileSize = 16;
+// Directional lights a ray shades inline with per-ray half vectors (more: through shade()).
+constexpr std::size_t kMaxInlineLights = 4;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A segment this close to the step (relative) is a whole step: the table's opacity holds.
 constexpr double kWholeStep = 1e-9;
@@ -35,45 +39,47 @@ float specularPower(float x) {
 }
 
 // Blinn-Phong S on a world-space gradient g (scalar units per mm), blended with 1 where the
-// gradient is weak; the normal faces the eye.
-float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye) {
+// gradient is weak; the normal faces the eye. h: the half vector normalize(toLight + toEye).
+float phongFromGradient(glm::vec3 g, glm::vec3 toLight, glm::vec3 toEye, glm::vec3 h) {
     const float mag = glm::length(g);
     const float w = smoothstep(raycast::kGradientLow, raycast::kGradientHigh, mag);
     if (w <= 0.0f) return 1.0f;
     glm::vec3 n = -g / mag;
     if (glm::dot(n, toEye) < 0.0f) n = -n;
     const float diffuse = std::max(0.0f, glm::dot(n, toLight));
-    const glm::vec3 h = glm::normalize(toLight + toEye);
     const float spec = specularPower(std::max(0.0f, glm::dot(n, h)));
     const float s = raycast::kPhongDiffuse * diffuse + raycast::kPhongSpecular * spec;
     return (1.0f - w) + w * s;
 }
 
-// The block of the grid holding voxel-space point p (clamped to the grid).
-glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p) {
+// The block of the grid holding voxel-space point p (clamped to the grid). blockShift:
+// log2 of the block size when it is a power of two (a shift instead of a division), else -1.
+glm::ivec3 blockAt(const BlockGrid& blocks, glm::ivec3 dims, glm::dvec3 p, int blockShift) {
     const int bs = blocks.blockSize();
     const glm::ivec3 bdims = blocks.blockDims();
     glm::ivec3 block;
     for (int ax = 0; ax < 3; ++ax) {
         const int cell = std::clamp(int(std::floor(p[ax])), 0, dims[ax] - 1);
-        block[ax] = std::min(cell / bs, bdims[ax] - 1);
+        block[ax] = std::min(blockShift >= 0 ? cell >> blockShift : cell / bs, bdims[ax] - 1);
     }
     return block;
 }
 
 // Where the ray o + t d leaves `block` (t, at most tEnd); the grid's outer faces reach to
-// infinity, so clamped points stay in their edge block.
-double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::ivec3 block,
-                  double tEnd) {
+// infinity, so clamped points stay in their edge block. invD: 1 / d per axis (d != 0).
+double blockExitT(const BlockGrid& blocks, glm::dvec3 o, glm::dvec3 d, glm::dvec3 invD,
+                  glm::ivec3 block, double tEnd) {
     const int bs = blocks.blockSize();
     const glm::ivec3 bdims = blocks.blockDims();
     double tExit = tEnd;
     for (int ax = 0; ax < 3; ++ax) {
-        if (d[ax] == 0.0) continue;
-        const double lo = block[ax] == 0 ? -kInf : double(block[ax] * bs);
-        const double hi = block[ax] == bdims[ax] - 1 ? kInf : double((block[ax] + 1) * bs);
-        const double face = d[ax] > 0.0 ? hi : lo;
-        if (std::isfinite(face)) tExit = std::min(tExit, (face - o[ax]) / d[ax]);
+        if (d[ax] > 0.0) {
+            if (block[ax] < bdims[ax] - 1) {
+                tExit = std::min(tExit, (double((block[ax] + 1) * bs) - o[ax]) * invD[ax]);
+            }
+        } else if (d[ax] < 0.0 && block[ax] > 0) {
+            tExit = std::min(tExit, (double(block[ax] * bs) - o[ax]) * invD[ax]);
+        }
     }
     return tExit;
 }
@@ -107,6 +113,15 @@ struct CpuRayCaster::Frame {
     bool directionalOnly = false;
     /// With directionalOnly: ambient + the lights' radiance, what `unlit` multiplies the albedo by.
     glm::vec3 unlitGain{0.0f};
+    /// unlit, directional lights only: a sample's light is albedo x unlitGain.
+    bool unlitInline = false;
+    /// phong, at most kMaxInlineLights lights, all directional: castRay shades in line with the
+    /// half vectors of its ray (what shade() computes per sample and light).
+    bool phongInline = false;
+    std::vector<glm::vec3> toLights;   ///< with phongInline: per light, as shade() rounds it
+    std::vector<glm::vec3> radiances;  ///< with phongInline: per light
+    const GradientVolume* gradients = nullptr;  ///< the prepared gradients (phong), or null
+    int blockShift = -1;  ///< log2 of the block size when a power of two, else -1
 };
 
 float CpuRayCaster::transmittanceToLight(glm::dvec3 world, const Light& light, double ds) const {
@@ -119,9 +134,19 @@ template <typename Sampler>
 float CpuRayCaster::phong(const Frame& frame, const View<Sampler>& view, glm::vec3 voxel,
                           glm::vec3 toLight, glm::vec3 toEye) const {
     // Single precision throughout, as the shader (phong.glsl).
-    const glm::vec3 g =
-        frame.gradientToWorld * shadingGradient(view.sampler, view.classification, voxel);
-    return phongFromGradient(g, toLight, toEye);
+    return phongFromGradient(worldGradient(frame, view, voxel), toLight, toEye,
+                             glm::normalize(toLight + toEye));
+}
+
+template <typename Sampler>
+glm::vec3 CpuRayCaster::worldGradient(const Frame& frame, const View<Sampler>& view,
+                                      glm::vec3 voxel) const {
+    if constexpr (std::is_same_v<Sampler, VolumeSampler>) {
+        if (frame.gradients) {
+            return frame.gradientToWorld * frame.gradients->gradient(view.sampler, voxel);
+        }
+    }
+    return frame.gradientToWorld * shadingGradient(view.sampler, view.classification, voxel);
 }
 
 // The lighting methods other than unlit and phong read the prepared scene (a streamed frame
@@ -184,7 +209,10 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     if (!clipRayToVolume(o, d, sampler.dims(), t0, t1)) return r;
     // t is millimetres along the world ray in both spaces, so the world-space cut applies as is.
     if (!s.clipping.clipRay(ray.origin, ray.direction, t0, t1)) return r;
+    const glm::dvec3 invD(d.x != 0.0 ? 1.0 / d.x : 0.0, d.y != 0.0 ? 1.0 / d.y : 0.0,
+                          d.z != 0.0 ? 1.0 / d.z : 0.0);
     const double ds = frame.stepMm;
+    const double invDs = 1.0 / ds;
     const glm::ivec3 dims = sampler.dims();
     double blockExit = -kInf;  // where the ray leaves the block the last sample fell in
     bool blockVisible = true;
@@ -201,13 +229,33 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
     double denseSigma = 0.0;  // sigma_t of the last segment if it was split into parts
     double next = t0 + double(jitter) * ds;
     if (next <= t0) next = t0 + ds;
+    // phong in line: the half vectors of this ray.
+    std::array<glm::vec3, kMaxInlineLights> halfVectors{};
+    if (frame.phongInline) {
+        for (std::size_t li = 0; li < frame.toLights.size(); ++li) {
+            halfVectors[li] = glm::normalize(frame.toLights[li] + toEye);
+        }
+    }
+    const glm::vec3 ambient = view.lighting.ambient;
     // Shades the sample at voxel q (ray parameter t) and composites it with opacity alpha.
     const auto composite = [&](glm::vec3 q, double t, glm::vec3 albedo, int material,
                                double alpha) {
         if (sampler.hasColor()) albedo *= sampler.color(q);
-        const glm::dvec3 world = ray.origin + t * ray.direction;
-        const glm::vec3 scattered =
-            shade(frame, view, q, world, toEye, albedo, material, T, r.stats.templates);
+        glm::vec3 scattered;
+        if (frame.unlitInline) {
+            scattered = albedo * frame.unlitGain;
+        } else if (frame.phongInline) {
+            // shade()'s sums in its order, without the per-sample light and half vector.
+            const glm::vec3 g = worldGradient(frame, view, q);
+            scattered = albedo * ambient;
+            for (std::size_t li = 0; li < frame.toLights.size(); ++li) {
+                const float S = phongFromGradient(g, frame.toLights[li], toEye, halfVectors[li]);
+                scattered += frame.radiances[li] * (albedo * S);
+            }
+        } else {
+            const glm::dvec3 world = ray.origin + t * ray.direction;
+            scattered = shade(frame, view, q, world, toEye, albedo, material, T, r.stats.templates);
+        }
         C += (T * alpha) * glm::dvec3(scattered);
         T *= 1.0 - alpha;
     };
@@ -235,9 +283,9 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
         if (s.emptySpaceSkipping) {
             // The block is looked up once per block the ray enters, not once per sample.
             if (tm >= blockExit) {
-                const glm::ivec3 block = blockAt(blocks, dims, p);
+                const glm::ivec3 block = blockAt(blocks, dims, p, frame.blockShift);
                 blockVisible = blockVisibility[std::size_t(blocks.blockIndex(block))] != 0;
-                blockExit = blockExitT(blocks, o, d, block, t1);
+                blockExit = blockExitT(blocks, o, d, invD, block, t1);
             }
             if (!blockVisible) {
                 ++skipped;
@@ -246,7 +294,7 @@ CpuRayCaster::RayResult CpuRayCaster::castRay(const Ray& ray, float jitter, cons
                 // Jump to the last lattice point before the block's exit; the segment that
                 // crosses the exit is sampled as usual, so skipping never changes the image.
                 if (blockExit > next) {
-                    const double n = std::floor((blockExit - next) / ds);
+                    const double n = std::floor((blockExit - next) * invDs);
                     a = next + n * ds;
                     next = a + ds;
                 } else {
@@ -327,6 +375,24 @@ Image CpuRayCaster::renderView(const View<Sampler>& view, Frame& frame, const Ca
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     std::vector<RayCastStats> tileStats(std::size_t(tilesX) * tilesY);
+    const int bs = view.blocks.blockSize();
+    if (bs > 0 && (bs & (bs - 1)) == 0) {
+        frame.blockShift = 0;
+        while ((1 << frame.blockShift) < bs) ++frame.blockShift;
+    }
+    frame.unlitInline = settings.method == Method::Unlit && frame.directionalOnly;
+    frame.phongInline = settings.method == Method::Phong && frame.directionalOnly &&
+                        view.lighting.lights.size() <= kMaxInlineLights;
+    if (frame.phongInline) {
+        for (const Light& light : view.lighting.lights) {
+            frame.toLights.push_back(glm::vec3(light.direction));
+            frame.radiances.push_back(light.radiance());
+        }
+    }
+    // The prepared gradients exist for a volume in memory only.
+    if constexpr (std::is_same_v<Sampler, VolumeSampler>) {
+        if (settings.method == Method::Phong && p_) frame.gradients = p_->gradients();
+    }
     parallelFor(tilesX * tilesY, settings.threads, [&](int tile) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         RayCastStats& st = tileStats[std::size_t(tile)];

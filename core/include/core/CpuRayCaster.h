@@ -67,6 +67,10 @@ private:
     template <typename Sampler>
     float phong(const Frame& frame, const View<Sampler>& view, glm::vec3 voxel, glm::vec3 toLight,
                 glm::vec3 toEye) const;
+    /// The shading gradient at a sample in world space (scalar units per mm): the prepared
+    /// gradient volume where there is one (phong on scalar data in memory), else from samples.
+    template <typename Sampler>
+    glm::vec3 worldGradient(const Frame& frame, const View<Sampler>& view, glm::vec3 voxel) const;
 
     const PreparedScene* p_ = nullptr;
     const StreamedFrame* streamed_ = nullptr;

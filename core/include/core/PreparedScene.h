@@ -1,8 +1,8 @@
 #pragma once
 // Everything a renderer needs that is derived from a scene, in one object: the volume's sampler
-// and block grid, the classification table, block visibility, the templates of the visible
-// materials, the path tracer's majorants, the light volume and the solved fluence at each level
-// (coarse and fine).
+// and block grid, the gradient volume (phong), the classification table, block visibility, the
+// templates of the visible materials, the path tracer's majorants, the light volume and the
+// solved fluence at each level (coarse and fine).
 // prepare() brings it up to date for a Scene and RenderSettings, doing only the work the change
 // requires (a camera move: nothing; a light change: the light volume; a material edit: the
 // table, the visibility, the changed templates and the light-volume cells it reaches); it runs
@@ -24,6 +24,7 @@
 #include "core/BlockGrid.h"
 #include "core/Classification.h"
 #include "core/FluenceSolver.h"
+#include "core/GradientVolume.h"
 #include "core/Histogram.h"
 #include "core/LightVolume.h"
 #include "core/MajorantGrid.h"
@@ -44,6 +45,11 @@ struct PrepareOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// Light-volume progress, 0 to 1, called on the preparing thread.
     std::function<void(double fraction)> progress;
+    /// Build the CPU caster's gradient volume for phong (GradientVolume: 6 bytes a voxel, 72 MiB
+    /// for the 512 x 512 x 48 chest, about 900 MiB for a 512 x 512 x 600 series). Off: it made
+    /// phong frames only 4-5 % faster (docs/BENCHMARKS.md, branch caster3), and a GPU renderer
+    /// takes its own differences; caster_probe --gradients measures it.
+    bool gradients = false;
 };
 
 /// What one prepare() did.
@@ -79,8 +85,9 @@ struct DerivedBytes {
     std::size_t majorants = 0;    ///< the path tracer's majorant grid
     std::size_t lightVolume = 0;  ///< light volumes, fine and coarse
     std::size_t fluence = 0;      ///< solved fluence (S_c and swept transmittance), both levels
+    std::size_t gradients = 0;    ///< per-voxel central differences (GradientVolume)
     std::size_t total() const {
-        return sampler + blocks + templates + majorants + lightVolume + fluence;
+        return sampler + blocks + templates + majorants + lightVolume + fluence + gradients;
     }
 };
 
@@ -119,6 +126,9 @@ public:
     const Volume& volume() const { return *volume_; }
     const VolumeSampler& sampler() const { return sampler_; }
     const BlockGrid& blocks() const { return blocks_; }
+    /// The per-voxel gradients, built by a prepare() for phong on scalar data; null before (and
+    /// for label maps, whose shading gradient is a label's indicator).
+    const GradientVolume* gradients() const { return gradients_.empty() ? nullptr : &gradients_; }
     /// Per block of blocks(): 1 when the classification makes something in it visible.
     const std::vector<std::uint8_t>& blockVisibility() const { return blockVisible_; }
     const Histogram& histogram() const { return histogram_; }
@@ -193,6 +203,7 @@ private:
     std::shared_ptr<const Volume> volume_;
     VolumeSampler sampler_;
     BlockGrid blocks_;
+    GradientVolume gradients_;
     std::vector<std::uint8_t> blockVisible_;
     Histogram histogram_;
     double referenceStep_ = 1.0;
