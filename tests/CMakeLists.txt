@@ -199,6 +199,11 @@ if(TARGET diaphane_bench)
     # (issue 16's per-step gains). A measuring tool, not a test.
     add_executable(caster_probe probe/CasterProbe.cpp)
     target_link_libraries(caster_probe PRIVATE diaphane_bench diaphane_core diaphane_warnings)
+    # load_probe: io::loadVolume against DCMTK's decode of the same files, alternated, with a
+    # hash of each volume (issue 16's load goal). A measuring tool, not a test.
+    add_executable(load_probe probe/LoadProbe.cpp)
+    target_link_libraries(load_probe PRIVATE diaphane_bench diaphane_io diaphane_core
+                          diaphane_warnings)
 endif()
 # solver_phases: the solved fluence's build time at 256^3 (coarse first level, fine, light change).
 add_executable(solver_phases probe/SolverPhases.cpp)
