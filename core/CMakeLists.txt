@@ -58,6 +58,7 @@ add_library(diaphane_core STATIC
     src/TransmittanceGrid.cpp
     src/TransmittanceSweep.cpp
     src/Volume.cpp
+    src/VoxelAllocator.cpp
     src/VolumeAxes.cpp
     src/VolumeSampler.cpp
     src/WindowPresets.cpp

@@ -50,13 +50,19 @@ std::size_t Volume::checkedVoxelCount(glm::ivec3 dims, std::size_t bytesPerVoxel
 
 Volume::Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes) : dims_(dims), type_(type) {
     const std::size_t count = checkedVoxelCount(dims, bytesPerVoxel(type), maxBytes);
-    data_ = std::make_shared<std::vector<std::uint8_t>>(count * bytesPerVoxel(type), 0);
+    data_ = std::make_shared<Bytes>(count * bytesPerVoxel(type), std::uint8_t(0));
+}
+
+Volume::Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes, Uninitialized)
+    : dims_(dims), type_(type) {
+    const std::size_t count = checkedVoxelCount(dims, bytesPerVoxel(type), maxBytes);
+    data_ = std::make_shared<Bytes>(count * bytesPerVoxel(type));
 }
 
 std::uint8_t* Volume::bytes() {
     if (!data_) return nullptr;
     // use_count() is exact enough here: only this volume can make it rise from 1.
-    if (data_.use_count() > 1) data_ = std::make_shared<std::vector<std::uint8_t>>(*data_);
+    if (data_.use_count() > 1) data_ = std::make_shared<Bytes>(*data_);
     return data_->data();
 }
 

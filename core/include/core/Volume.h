@@ -12,6 +12,7 @@
 
 #include "core/Histogram.h"
 #include "core/ScalarType.h"
+#include "core/VoxelAllocator.h"
 
 namespace diaphane {
 
@@ -21,6 +22,10 @@ public:
     /// Allocates a zero-filled volume. Throws diaphane::Error when a dimension is not positive or
     /// the byte count would overflow or exceed maxBytes.
     Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes = kDefaultMaxBytes);
+    /// The tag of the constructor that leaves the voxels unset, for a writer that sets every one
+    /// of them (a reader): no pass that zero-fills memory only to overwrite it.
+    struct Uninitialized {};
+    Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes, Uninitialized);
 
     static constexpr std::size_t kDefaultMaxBytes = std::size_t(16) << 30;  // 16 GiB
     /// Voxel count of dims, or throws diaphane::Error when it overflows or is not positive.
@@ -104,7 +109,8 @@ private:
     glm::dvec3 spacing_{1.0};
     glm::dvec3 origin_{0.0};
     glm::dmat3 direction_{1.0};
-    std::shared_ptr<std::vector<std::uint8_t>> data_;
+    using Bytes = std::vector<std::uint8_t, VoxelAllocator<std::uint8_t>>;
+    std::shared_ptr<Bytes> data_;
 };
 
 }  // namespace diaphane

@@ -180,9 +180,11 @@ void VolumeAssembler::allocate(std::size_t budgetBytes) {
                                   " to read, more than the " + mib(budgetBytes) + " memory budget");
     }
     try {
+        // Unset voxels: finish() refuses a volume until every target slice was stored.
         volume_ = sink_ ? std::make_shared<Volume>()
                         : std::make_shared<Volume>(plan_.targetDims, type_,
-                                                   std::max(budgetBytes, bytesPerVoxel(type_)));
+                                                   std::max(budgetBytes, bytesPerVoxel(type_)),
+                                                   Volume::Uninitialized{});
         volume_->setSpacing(grid.spacing * glm::dvec3(plan_.factor));
         volume_->setDirection(grid.direction);
         glm::dvec3 first = glm::dvec3(plan_.box.begin);
@@ -341,7 +343,8 @@ std::shared_ptr<Volume> compactIntegral(const std::shared_ptr<Volume>& v) {
     } else {
         return v;
     }
-    auto out = std::make_shared<Volume>(v->dims(), t, std::numeric_limits<std::size_t>::max());
+    auto out = std::make_shared<Volume>(v->dims(), t, std::numeric_limits<std::size_t>::max(),
+                                        Volume::Uninitialized{});
     out->setSpacing(v->spacing());
     out->setOrigin(v->origin());
     out->setDirection(v->direction());
