@@ -471,14 +471,15 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                     const std::uint64_t bit = bit0 + p;
                     d.bytes[std::size_t(p)] = (data[bit >> 3] >> (bit & 7)) & 1;
                 }
+            } else if (!swapWords) {
+                d.view = data + std::size_t(f) * std::size_t(frameBytes);
+                d.viewSize = std::size_t(frameBytes);
             } else {
                 const std::uint8_t* src = data + std::size_t(f) * std::size_t(frameBytes);
                 d.bytes.assign(src, src + frameBytes);
-                if (swapWords) {
-                    for (std::size_t i = 0; i + 3 < d.bytes.size(); i += 4) {
-                        std::swap(d.bytes[i], d.bytes[i + 2]);
-                        std::swap(d.bytes[i + 1], d.bytes[i + 3]);
-                    }
+                for (std::size_t i = 0; i + 3 < d.bytes.size(); i += 4) {
+                    std::swap(d.bytes[i], d.bytes[i + 2]);
+                    std::swap(d.bytes[i + 1], d.bytes[i + 3]);
                 }
             }
             sink(f, d);
@@ -593,9 +594,12 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                 d.photometric = "YBR_FULL";
             }
         }
-        d.bytes.assign(buffer.begin(), buffer.begin() + std::ptrdiff_t(frameBytes));
-        if (h.bitsAllocated == 1)
+        if (h.bitsAllocated == 1) {
             d.bytes = unpackBits(buffer.data(), std::uint64_t(h.rows) * std::uint64_t(h.columns));
+        } else {
+            d.view = buffer.data();
+            d.viewSize = std::size_t(frameBytes);
+        }
         sink(f, d);
     }
 }

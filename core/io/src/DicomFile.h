@@ -30,9 +30,15 @@ struct DicomHeader {
 DicomHeader readDicomHeader(const std::string& path);
 
 /// One decoded frame: samples in host byte order, 1, 2 or 4 bytes each (1-bit data unpacked
-/// to one byte per pixel), interleaved unless planarConfiguration is 1.
+/// to one byte per pixel), interleaved unless planarConfiguration is 1. They are in bytes, or,
+/// for uncompressed data that needs no change, in the file's pixel data that view points to
+/// (valid during the sink's call only).
 struct DecodedFrame {
     std::vector<std::uint8_t> bytes;
+    const std::uint8_t* view = nullptr;
+    std::size_t viewSize = 0;
+    const std::uint8_t* data() const { return view ? view : bytes.data(); }
+    std::size_t size() const { return view ? viewSize : bytes.size(); }
     int bytesPerSample = 1;
     std::string photometric;  ///< after decompression (a JPEG decoder turns YBR into RGB)
     int planarConfiguration = 0;

@@ -329,8 +329,8 @@ LoadedVolume loadDicom(LoadContext& ctx) {
             sliceOfFrame[fr] = k;
             frames.push_back(fr);
         }
-        std::vector<float> scalars(color ? 0 : plane);
-        std::vector<std::uint8_t> rgb(color ? plane * 3 : 0);
+        std::vector<float> scalars;  // a slice that is resampled or reduced
+        std::vector<std::uint8_t> rgb;
         decodeDicomFrames(path, frames, maxFrame, [&](int fr, DecodedFrame& d) {
             ctx.progress.check();
             const int k = sliceOfFrame.at(fr);
@@ -342,13 +342,23 @@ LoadedVolume loadDicom(LoadContext& ctx) {
                          " bits where BitsStored says " + std::to_string(h.bitsStored) +
                          "; the codestream's precision is used");
             }
-            if (color) {
+            // Straight into the volume where the slice is kept as it is.
+            std::uint8_t* direct = geo.resample ? nullptr : assembler.sliceBytes(k);
+            if (direct && color) {
+                frameToRgb(h, d, direct, where);
+                assembler.sliceStored(k);
+            } else if (direct) {
+                frameToVoxels(h, d, type, direct, where);
+                assembler.sliceStored(k);
+            } else if (color) {
+                if (rgb.empty()) rgb.resize(plane * 3);
                 frameToRgb(h, d, rgb.data(), where);
                 if (geo.resample)
                     keptRgb[std::size_t(k)] = rgb;
                 else
                     assembler.addColorSlice(k, rgb.data());
             } else {
+                if (scalars.empty()) scalars.resize(plane);
                 frameToScalars(h, d, scalars.data(), where);
                 if (geo.resample)
                     keptScalars[std::size_t(k)] = scalars;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 
 #include "core/Error.h"
 
@@ -12,17 +14,18 @@ namespace {
 bool isInteger(double v) { return std::abs(v - std::round(v)) < 1e-6; }
 
 std::uint32_t rawSample(const DecodedFrame& d, std::size_t i) {
+    const std::uint8_t* p = d.data();
     switch (d.bytesPerSample) {
         case 1:
-            return d.bytes[i];
+            return p[i];
         case 2: {
             std::uint16_t v;
-            std::memcpy(&v, &d.bytes[i * 2], 2);
+            std::memcpy(&v, p + i * 2, 2);
             return v;
         }
         default: {
             std::uint32_t v;
-            std::memcpy(&v, &d.bytes[i * 4], 4);
+            std::memcpy(&v, p + i * 4, 4);
             return v;
         }
     }
@@ -81,29 +84,38 @@ ScalarType chooseDicomType(const std::vector<DicomFrame>& frames, const std::str
     return ScalarType::Float32;
 }
 
-void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
-                    const std::string& subject) {
-    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
-    if (h.bitsAllocated == 1) {
-        if (d.bytes.size() < n) throw Error(subject, "decoded frame is too short");
-        for (std::size_t i = 0; i < n; ++i) out[i] = float(d.bytes[i] * h.slope + h.intercept);
-        return;
+namespace {
+
+// How stored samples become values: BitsStored at HighBit (JPEG 2000 values at bit 0), the sign,
+// MONOCHROME1's inversion about the middle of the stored range, slope and intercept.
+struct SampleMap {
+    bool bitPlane = false;  // BitsAllocated 1: one byte per pixel, 0 or 1
+    int shift = 0;
+    std::uint32_t mask = 0;
+    int bits = 0;
+    bool isSigned = false;
+    bool invert = false;
+    double lo = 0.0, hi = 0.0;
+    double slope = 1.0, intercept = 0.0;
+
+    SampleMap(const DicomFrame& h, const DecodedFrame& d, std::size_t n, const std::string& subject)
+        : bitPlane(h.bitsAllocated == 1), slope(h.slope), intercept(h.intercept) {
+        const std::size_t need = bitPlane ? n : n * std::size_t(d.bytesPerSample);
+        if (d.size() < need) throw Error(subject, "decoded frame is too short");
+        if (bitPlane) return;
+        bits = std::clamp(d.bitsStored, 1, 32);
+        shift = d.bitsStored == h.bitsStored ? std::max(0, h.highBit + 1 - h.bitsStored) : 0;
+        mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
+        isSigned = h.pixelRepresentation == 1;
+        invert = h.photometric == "MONOCHROME1";
+        DicomFrame range = h;
+        range.bitsStored = bits;
+        storedRange(range, lo, hi);
     }
-    if (d.bytes.size() < n * std::size_t(d.bytesPerSample)) {
-        throw Error(subject, "decoded frame is too short");
-    }
-    const int bits = std::clamp(d.bitsStored, 1, 32);
-    // Stored bits sit at HighBit; JPEG 2000 values are already aligned at bit 0.
-    const int shift = d.bitsStored == h.bitsStored ? std::max(0, h.highBit + 1 - h.bitsStored) : 0;
-    const std::uint32_t mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
-    const bool isSigned = h.pixelRepresentation == 1;
-    const bool invert = h.photometric == "MONOCHROME1";
-    double lo, hi;
-    DicomFrame range = h;
-    range.bitsStored = bits;
-    storedRange(range, lo, hi);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t raw = (rawSample(d, i) >> shift) & mask;
+
+    // The stored value of a raw sample, before rescale.
+    double stored(std::uint32_t sample) const {
+        const std::uint32_t raw = (sample >> shift) & mask;
         double v;
         if (isSigned && bits < 32 && (raw >> (bits - 1)) & 1u) {
             v = double(raw) - std::ldexp(1.0, bits);
@@ -112,9 +124,109 @@ void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
         } else {
             v = double(raw);
         }
-        if (invert) v = lo + hi - v;
-        out[i] = float(v * h.slope + h.intercept);
+        return invert ? lo + hi - v : v;
     }
+    float value(std::uint32_t sample) const {
+        return float((bitPlane ? double(sample) : stored(sample)) * slope + intercept);
+    }
+
+    // Whether value() is exactly the integer arithmetic of integralValues (integer slope and
+    // intercept, products well inside double's and I's exact range).
+    template <typename I>
+    bool integral() const {
+        if (slope != std::round(slope) || intercept != std::round(intercept)) return false;
+        const double top = bitPlane ? 1.0 : std::max(std::abs(lo), std::abs(hi));
+        const double reach = top * std::abs(slope) + std::abs(intercept);
+        return bits < 32 && reach < 0.5 * double(std::numeric_limits<I>::max()) &&
+               reach < double(1 << 24);  // below 2^24 float holds the integer exactly
+    }
+};
+
+template <typename T>
+void storeValue(T* out, float v) {
+    if constexpr (std::is_same_v<T, float>) {
+        *out = v;
+    } else {
+        // As VolumeAssembler stores a float slice: rounded to the nearest, clamped to T.
+        constexpr double lo = double(std::numeric_limits<T>::lowest());
+        constexpr double hi = double(std::numeric_limits<T>::max());
+        *out = T(std::clamp(double(std::lround(v)), lo, hi));
+    }
+}
+
+// Values of n samples of type S into out (T), in integer arithmetic of type I.
+template <typename S>
+S sampleAt(const std::uint8_t* bytes, std::size_t i) {
+    S s;
+    std::memcpy(&s, bytes + i * sizeof(S), sizeof(S));
+    return s;
+}
+
+template <typename S, typename T, typename I>
+void integralValues(const SampleMap& m, const std::uint8_t* src, T* out, std::size_t n) {
+    const auto shift = unsigned(m.shift);
+    const auto mask = I(m.mask);
+    const I sign = m.isSigned ? I(1) << (m.bits - 1) : I(0);  // sign extension: (x ^ s) - s
+    const I flip = I(m.lo + m.hi);
+    const bool invert = m.invert;
+    const auto slope = I(m.slope), intercept = I(m.intercept);
+    const I lo = std::is_same_v<T, float> ? std::numeric_limits<I>::lowest()
+                                          : I(std::numeric_limits<T>::lowest());
+    const I hi =
+        std::is_same_v<T, float> ? std::numeric_limits<I>::max() : I(std::numeric_limits<T>::max());
+    for (std::size_t i = 0; i < n; ++i) {
+        const S raw = sampleAt<S>(src, i);
+        I v = m.bitPlane ? I(raw) : ((I(raw >> shift) & mask) ^ sign) - sign;
+        if (invert) v = flip - v;
+        v = v * slope + intercept;
+        out[i] = T(std::clamp(v, lo, hi));
+    }
+}
+
+template <typename S, typename T>
+void valuesOf(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
+    if (m.integral<std::int32_t>()) return integralValues<S, T, std::int32_t>(m, bytes, out, n);
+    if (m.integral<std::int64_t>()) return integralValues<S, T, std::int64_t>(m, bytes, out, n);
+    for (std::size_t i = 0; i < n; ++i) storeValue(out + i, m.value(sampleAt<S>(bytes, i)));
+}
+
+template <typename T>
+void valuesOf(const SampleMap& m, const DecodedFrame& d, T* out, std::size_t n) {
+    if (m.bitPlane || d.bytesPerSample == 1) return valuesOf<std::uint8_t>(m, d.data(), out, n);
+    if (d.bytesPerSample == 2) return valuesOf<std::uint16_t>(m, d.data(), out, n);
+    return valuesOf<std::uint32_t>(m, d.data(), out, n);
+}
+
+}  // namespace
+
+void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
+                    const std::string& subject) {
+    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
+    const SampleMap m(h, d, n, subject);
+    const std::uint8_t* bytes = d.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t sample = m.bitPlane ? bytes[i] : rawSample(d, i);
+        out[i] = m.value(sample);
+    }
+}
+
+void frameToVoxels(const DicomFrame& h, const DecodedFrame& d, ScalarType type, std::uint8_t* out,
+                   const std::string& subject) {
+    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
+    const SampleMap m(h, d, n, subject);
+    switch (type) {
+        case ScalarType::UInt8:
+            return valuesOf(m, d, out, n);
+        case ScalarType::Int16:
+            return valuesOf(m, d, reinterpret_cast<std::int16_t*>(out), n);
+        case ScalarType::UInt16:
+            return valuesOf(m, d, reinterpret_cast<std::uint16_t*>(out), n);
+        case ScalarType::Float32:
+            return valuesOf(m, d, reinterpret_cast<float*>(out), n);
+        case ScalarType::RGB8:
+            break;
+    }
+    throw Error(subject, "a colour frame has no scalar voxels");
 }
 
 void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
@@ -143,8 +255,7 @@ void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
     };
     if (d.chromaSubsampled) {
         // Y0 Y1 Cb Cr for each pair of pixels along a row.
-        if (d.bytes.size() < n * 2 * std::size_t(bps))
-            throw Error(subject, "decoded frame is too short");
+        if (d.size() < n * 2 * std::size_t(bps)) throw Error(subject, "decoded frame is too short");
         for (std::size_t r = 0; r < rows; ++r)
             for (std::size_t x = 0; x < w; ++x) {
                 const std::size_t pair = (r * w + x) / 2 * 4;
@@ -153,8 +264,7 @@ void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
             }
         return;
     }
-    if (d.bytes.size() < n * 3 * std::size_t(bps))
-        throw Error(subject, "decoded frame is too short");
+    if (d.size() < n * 3 * std::size_t(bps)) throw Error(subject, "decoded frame is too short");
     for (std::size_t i = 0; i < n; ++i) {
         double c[3];
         for (int k = 0; k < 3; ++k) {

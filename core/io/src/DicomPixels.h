@@ -25,6 +25,12 @@ ScalarType chooseDicomType(const std::vector<DicomFrame>& frames, const std::str
 void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
                     const std::string& subject);
 
+/// Voxels of one frame into out as type (UInt8, Int16, UInt16 or Float32): the values
+/// frameToScalars gives, rounded to the nearest and clamped to the type as VolumeAssembler
+/// stores a float slice, without the float slice (integer arithmetic where it is exact).
+void frameToVoxels(const DicomFrame& h, const DecodedFrame& d, ScalarType type, std::uint8_t* out,
+                   const std::string& subject);
+
 /// RGB8 of one colour frame into out (3 bytes per pixel). Samples wider than 8 bits are
 /// reduced to their top 8 bits.
 void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,

@@ -207,6 +207,7 @@ void VolumeAssembler::allocate(std::size_t budgetBytes) {
         sink_->begin(grid_, plan_.box, type_);
         return;
     }
+    voxels_ = volume_->bytes();
     acc_.resize(std::size_t(tz));
     locks_ = std::make_unique<std::mutex[]>(std::size_t(tz));
 }
@@ -225,6 +226,17 @@ int VolumeAssembler::expectedSlices(int kz) const {
     const int first = plan_.box.begin.z + kz * plan_.factor.z;
     return std::min(plan_.factor.z, plan_.box.end.z - first);
 }
+
+std::uint8_t* VolumeAssembler::sliceBytes(int k) {
+    const glm::ivec3 b = plan_.box.begin, e = plan_.box.end;
+    if (sink_ || plan_.factor != glm::ivec3(1) || !wantsSlice(k) || b.x != 0 || b.y != 0 ||
+        e.x != grid_.dims.x || e.y != grid_.dims.y)
+        return nullptr;
+    const std::size_t n = std::size_t(grid_.dims.x) * std::size_t(grid_.dims.y);
+    return voxels_ + std::size_t(k - b.z) * n * bytesPerVoxel(type_);
+}
+
+void VolumeAssembler::sliceStored(int k) { finished_[std::size_t(k - plan_.box.begin.z)] = 1; }
 
 void VolumeAssembler::addSlice(int k, const float* values) { add(k, values, nullptr); }
 
@@ -292,7 +304,7 @@ void VolumeAssembler::add(int k, const float* values, const std::uint8_t* rgb) {
 void VolumeAssembler::store(int kz, const float* v) {
     const glm::ivec3 t = plan_.targetDims;
     const std::size_t n = std::size_t(t.x) * t.y;
-    std::uint8_t* dst = volume_->bytes() + std::size_t(kz) * n * bytesPerVoxel(type_);
+    std::uint8_t* dst = voxels_ + std::size_t(kz) * n * bytesPerVoxel(type_);
     switch (type_) {
         case ScalarType::UInt8:
             storeRow<std::uint8_t>(dst, v, int(n), 0, 255);

@@ -81,6 +81,11 @@ public:
     void addSlice(int k, const float* values);
     /// A source slice of RGB8 colour (3 bytes per voxel), for an RGB8 target.
     void addColorSlice(int k, const std::uint8_t* rgb);
+    /// Where the voxels of source slice k go when it is kept as it is (no downsampling, no crop
+    /// within the slice, no sink): its target slice, dims.x * dims.y voxels of type(), for a
+    /// reader to write straight into and then call sliceStored(k); else null (use addSlice).
+    std::uint8_t* sliceBytes(int k);
+    void sliceStored(int k);
     /// The finished volume with its geometry; throws if a wanted slice was never added.
     std::shared_ptr<Volume> finish();
     /// Source grid, crop and downsampling, and the budget messages.
@@ -102,6 +107,7 @@ private:
     std::string subject_;
     AssemblyPlan plan_;
     std::shared_ptr<Volume> volume_;
+    std::uint8_t* voxels_ = nullptr;  // volume_'s bytes, taken once (bytes() copies on write)
     SliceSink* sink_ = nullptr;
     int channels_ = 1;
     std::vector<Accumulator> acc_;
