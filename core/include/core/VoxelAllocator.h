@@ -1,7 +1,8 @@
 #pragma once
 // The allocator of voxel memory. A std::vector with it default-initializes its bytes, so a
 // volume that a reader fills completely is not zero-filled first (std::vector(n, 0) still
-// zero-fills).
+// zero-fills), and blocks of 4 MiB or more are 2 MiB aligned and advised to the kernel as
+// transparent huge pages.
 
 #include <cstddef>
 #include <new>
