@@ -10,9 +10,10 @@
 // series: DCMTK 3.6.7 has no JPEG 2000 decoder); by default those of PATH itself (the files
 // under it with a DICM marker). Without PATH: the real series in ../shared/data.
 //
-// Prints per path: our median and fastest load, DCMTK's median decode, ours as a percentage of
-// DCMTK's throughput, and a hash of the loaded volume (voxels, type, geometry, warnings), so that
-// a change to the loader can show it gives the same volume.
+// Prints per path: our median and fastest load and its median CPU time (all threads), the same
+// for DCMTK's decode, ours as a percentage of DCMTK's throughput, and a hash of the loaded volume
+// (voxels, type, geometry, warnings), so that a change to the loader can show it gives the same
+// volume.
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +25,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <time.h>
 
 #include "bench/BenchScenes.h"
 #include "bench/DcmtkDecode.h"
@@ -58,6 +61,14 @@ std::vector<std::string> dicomFilesUnder(const std::string& root) {
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+// CPU time of the process (all threads), ms: on a machine others load, wall time measures the
+// scheduler as much as the work.
+double cpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 struct Hash {
@@ -144,7 +155,7 @@ int main(int argc, char** argv) {
         std::uint64_t hash = 0;
         glm::ivec3 dims(0);
         std::string type;
-        Timing ours, dcmtk;
+        Timing ours, dcmtk, oursCpu, dcmtkCpu;
         double pixelBytes = 0.0;
         std::string dcmtkError;
         try {
@@ -157,8 +168,10 @@ int main(int argc, char** argv) {
             for (int run = 0; run < runs; ++run) {
                 auto decode = [&] {
                     if (files.empty()) return;
+                    const double cpu = cpuMs();
                     const DcmtkDecodeResult d = DcmtkDecode::run(files, threads);
                     if (d.ran) {
+                        dcmtkCpu.ms.push_back(cpuMs() - cpu);
                         dcmtk.ms.push_back(d.ms);
                         pixelBytes = d.pixelBytes;
                     } else {
@@ -166,24 +179,27 @@ int main(int argc, char** argv) {
                     }
                 };
                 if (run % 2) decode();
+                const double cpu = cpuMs();
                 const auto start = std::chrono::steady_clock::now();
                 (void)io::loadVolume(r);
                 ours.ms.push_back(msSince(start));
+                oursCpu.ms.push_back(cpuMs() - cpu);
                 if (run % 2 == 0) decode();
             }
         } catch (const std::exception& e) {
             std::printf("%s: %s\n", t.path.c_str(), e.what());
             continue;
         }
-        std::printf("%s\n  %dx%dx%d %s, hash %016llx\n  ours %8.2f ms (min %.2f)", t.path.c_str(),
-                    dims.x, dims.y, dims.z, type.c_str(), (unsigned long long)hash, ours.median(),
-                    ours.min());
+        std::printf("%s\n  %dx%dx%d %s, hash %016llx\n  ours %8.2f ms (min %.2f, cpu %.2f)",
+                    t.path.c_str(), dims.x, dims.y, dims.z, type.c_str(), (unsigned long long)hash,
+                    ours.median(), ours.min(), oursCpu.median());
         if (!dcmtk.ms.empty()) {
             std::printf(
-                "  DCMTK %8.2f ms (%zu files, %.1f MB of pixels)  ours at %.0f %% of "
-                "DCMTK's throughput",
-                dcmtk.median(), files.size(), pixelBytes / 1e6,
-                100.0 * dcmtk.median() / ours.median());
+                "  DCMTK %8.2f ms (min %.2f, cpu %.2f; %zu files, %.1f MB of pixels)  ours "
+                "at %.0f %% of DCMTK's throughput (%.0f %% by cpu)",
+                dcmtk.median(), dcmtk.min(), dcmtkCpu.median(), files.size(), pixelBytes / 1e6,
+                100.0 * dcmtk.median() / ours.median(),
+                100.0 * dcmtkCpu.median() / oursCpu.median());
         } else if (!dcmtkError.empty()) {
             std::printf("  DCMTK: %s", dcmtkError.c_str());
         }
