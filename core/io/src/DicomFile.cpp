@@ -131,7 +131,9 @@ bool isJpeg2000(E_TransferSyntax x) {
            x == EXS_JPEG2000MulticomponentLosslessOnly || x == EXS_JPEG2000Multicomponent;
 }
 
-struct Loaded {
+}  // namespace
+
+struct ParsedDicom {
     DcmFileFormat file;
     DcmDataset* ds = nullptr;
     std::unique_ptr<DicomText> text;  // the dataset's Specific Character Set
@@ -140,10 +142,14 @@ struct Loaded {
     std::string tsUid;
 };
 
+void ParsedDicomDeleter::operator()(ParsedDicom* p) const { delete p; }
+
+namespace {
+
 // Throws unless the file parses. With allowDamaged, a file whose header parsed but whose
 // reading failed after it (a truncated copy ends inside its pixel data) is kept, with why in
 // l.damaged, so that the series can say which of its slices is damaged.
-void load(const std::string& path, Loaded& l, bool allowDamaged = false) {
+void load(const std::string& path, ParsedDicom& l, bool allowDamaged = false) {
     initDcmtk();
     const std::string prefix = readFilePrefix(path, 256);
     if (!looksLikeDicom(prefix)) {
@@ -172,7 +178,7 @@ void load(const std::string& path, Loaded& l, bool allowDamaged = false) {
     if (l.tsUid.empty() && l.xfer != EXS_Unknown) l.tsUid = DcmXfer(l.xfer).getXferID();
 }
 
-std::vector<DicomFrame> framesOf(Loaded& l, const std::string& path, std::string& notImage) {
+std::vector<DicomFrame> framesOf(ParsedDicom& l, const std::string& path, std::string& notImage) {
     DcmDataset* ds = l.ds;
     DicomFrame f;
     f.path = path;
@@ -392,18 +398,24 @@ bool looksLikeDicom(const std::string& p) {
     return vr || lenLe < 0x10000;
 }
 
-DicomHeader readDicomHeader(const std::string& path) {
-    Loaded l;
+DicomHeader readDicomHeader(const std::string& path, bool keepParsed) {
+    ParsedDicomPtr parsed(new ParsedDicom);
+    ParsedDicom& l = *parsed;
     load(path, l, true);
     DicomHeader h;
     h.frames = framesOf(l, path, h.notImage);
+    // A damaged file is parsed again (strictly) if its frames are ever decoded.
+    if (keepParsed && !h.frames.empty() && l.damaged.empty()) h.parsed = std::move(parsed);
     return h;
 }
 
 void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
-                       const std::function<void(int, DecodedFrame&)>& sink) {
-    Loaded l;
-    load(path, l);
+                       const std::function<void(int, DecodedFrame&)>& sink, ParsedDicomPtr parsed) {
+    if (!parsed) {
+        parsed.reset(new ParsedDicom);
+        load(path, *parsed);
+    }
+    ParsedDicom& l = *parsed;
     std::string notImage;
     const std::vector<DicomFrame> header = framesOf(l, path, notImage);
     if (header.empty()) throw Error(path, notImage);

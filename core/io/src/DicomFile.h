@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,14 +21,25 @@ void initDcmtk();
 /// starts with a group 0002 or 0008 tag (files without a preamble).
 bool looksLikeDicom(const std::string& prefix);
 
+/// A DICOM file as DCMTK parsed it (values over 4 KiB, the pixel data, still in the file), kept
+/// from readDicomHeader for decodeDicomFrames so that a load parses each file once. Defined in
+/// DicomFile.cpp: no DCMTK types here.
+struct ParsedDicom;
+struct ParsedDicomDeleter {
+    void operator()(ParsedDicom* p) const;
+};
+using ParsedDicomPtr = std::unique_ptr<ParsedDicom, ParsedDicomDeleter>;
+
 struct DicomHeader {
     std::vector<DicomFrame> frames;  ///< empty when the file holds no image
     std::string notImage;            ///< why it is not an image (e.g. "an RTPLAN object")
+    /// The parsed file, with keepParsed, for a sound image file; else null.
+    ParsedDicomPtr parsed;
 };
 
 /// Throws diaphane::Error naming the file when it is not a readable DICOM file. A file whose
 /// header reads but whose pixel data does not gives frames with DicomFrame::damaged set.
-DicomHeader readDicomHeader(const std::string& path);
+DicomHeader readDicomHeader(const std::string& path, bool keepParsed = false);
 
 /// One decoded frame: samples in host byte order, 1, 2 or 4 bytes each (1-bit data unpacked
 /// to one byte per pixel), interleaved unless planarConfiguration is 1. They are in bytes, or,
@@ -52,8 +64,10 @@ void checkPixelData(const DicomFrame& header, std::size_t maxFrameBytes);
 
 /// Decodes the given frames (indices within the file) in increasing order and hands each to
 /// sink. A frame larger than maxFrameBytes is refused before decoding. Throws diaphane::Error
-/// naming the file and the frame.
+/// naming the file and the frame. With parsed (readDicomHeader's of this path), the file is not
+/// parsed again; it and the pixel data it read are freed on return.
 void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
-                       const std::function<void(int frame, DecodedFrame& decoded)>& sink);
+                       const std::function<void(int frame, DecodedFrame& decoded)>& sink,
+                       ParsedDicomPtr parsed = {});
 
 }  // namespace diaphane::io

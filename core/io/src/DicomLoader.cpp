@@ -33,9 +33,15 @@ struct Scan {
     std::size_t notDicom = 0;
     std::vector<std::string> notImage;  // "file: reason"
     std::vector<std::string> unreadable;
+    /// The parsed files (path -> file), kept for the decode of a load (see kKeepParsedFiles).
+    std::map<std::string, ParsedDicomPtr> parsed;
 };
 
-Scan scan(LoadContext& ctx) {
+// A load keeps the files it parsed for their decode, so that each is parsed once, when there are
+// at most this many (a parsed header takes some 10-50 KB; a bigger folder is parsed again).
+constexpr std::size_t kKeepParsedFiles = 4096;
+
+Scan scan(LoadContext& ctx, bool keepParsed) {
     const LoadRequest& r = ctx.request;
     Scan s;
     s.root = r.path;
@@ -52,6 +58,7 @@ Scan scan(LoadContext& ctx) {
         s.root = parentOf(files.front());
     }
     s.files = files.size();
+    keepParsed = keepParsed && files.size() <= kKeepParsedFiles;
     std::vector<DicomHeader> headers(files.size());
     std::vector<std::string> errors(files.size());
     std::vector<char> dicom(files.size(), 0);
@@ -63,7 +70,7 @@ Scan scan(LoadContext& ctx) {
         // In a folder, other files are skipped; a single file must be DICOM: say why it is not.
         if (isDicom || !folder) {
             try {
-                headers[std::size_t(i)] = readDicomHeader(f);
+                headers[std::size_t(i)] = readDicomHeader(f, keepParsed);
             } catch (const Error& e) {
                 errors[std::size_t(i)] = e.what();
             } catch (const std::bad_alloc&) {
@@ -86,6 +93,7 @@ Scan scan(LoadContext& ctx) {
             s.notImage.push_back(fileNameOf(files[i]) + ": " + headers[i].notImage);
         } else {
             for (auto& f : headers[i].frames) frames.push_back(std::move(f));
+            if (headers[i].parsed) s.parsed.emplace(files[i], std::move(headers[i].parsed));
         }
     }
     if (frames.empty()) {
@@ -227,7 +235,7 @@ const SeriesGroup& choose(const Scan& s, const std::string& id) {
 }  // namespace
 
 std::vector<SeriesInfo> scanDicom(LoadContext& ctx) {
-    const Scan s = scan(ctx);
+    const Scan s = scan(ctx, false);
     std::vector<SeriesInfo> out;
     for (const auto& g : s.groups) out.push_back(infoOf(g, s, policyOf(ctx.request), s.root));
     return out;
@@ -235,7 +243,7 @@ std::vector<SeriesInfo> scanDicom(LoadContext& ctx) {
 
 LoadedVolume loadDicom(LoadContext& ctx) {
     const LoadRequest& r = ctx.request;
-    const Scan s = scan(ctx);
+    Scan s = scan(ctx, true);
     const SeriesGroup& chosen = choose(s, r.seriesId);
     const std::string subject =
         s.groups.size() > 1 ? s.root + " (series " + chosen.id + ")" : s.root;
@@ -277,6 +285,11 @@ LoadedVolume loadDicom(LoadContext& ctx) {
         const DicomFrame& f = group.frames[std::size_t(geo.order[std::size_t(k)])];
         if (!byFile.count(f.path)) fileOrder.push_back(f.path);
         byFile[f.path].push_back(k);
+    }
+
+    // The other series' files are not decoded: their parsed headers go now.
+    for (auto it = s.parsed.begin(); it != s.parsed.end();) {
+        it = byFile.count(it->first) ? std::next(it) : s.parsed.erase(it);
     }
 
     std::vector<std::string> warnings = geo.warnings;
@@ -331,42 +344,48 @@ LoadedVolume loadDicom(LoadContext& ctx) {
         }
         std::vector<float> scalars;  // a slice that is resampled or reduced
         std::vector<std::uint8_t> rgb;
-        decodeDicomFrames(path, frames, maxFrame, [&](int fr, DecodedFrame& d) {
-            ctx.progress.check();
-            const int k = sliceOfFrame.at(fr);
-            const DicomFrame& h = group.frames[std::size_t(geo.order[std::size_t(k)])];
-            const std::string where =
-                h.fileFrames > 1 ? path + " frame " + std::to_string(fr + 1) : path;
-            if (d.bitsStored > h.bitsStored) {
-                warnOnce("JPEG 2000 data has " + std::to_string(d.bitsStored) +
-                         " bits where BitsStored says " + std::to_string(h.bitsStored) +
-                         "; the codestream's precision is used");
-            }
-            // Straight into the volume where the slice is kept as it is.
-            std::uint8_t* direct = geo.resample ? nullptr : assembler.sliceBytes(k);
-            if (direct && color) {
-                frameToRgb(h, d, direct, where);
-                assembler.sliceStored(k);
-            } else if (direct) {
-                frameToVoxels(h, d, type, direct, where);
-                assembler.sliceStored(k);
-            } else if (color) {
-                if (rgb.empty()) rgb.resize(plane * 3);
-                frameToRgb(h, d, rgb.data(), where);
-                if (geo.resample)
-                    keptRgb[std::size_t(k)] = rgb;
-                else
-                    assembler.addColorSlice(k, rgb.data());
-            } else {
-                if (scalars.empty()) scalars.resize(plane);
-                frameToScalars(h, d, scalars.data(), where);
-                if (geo.resample)
-                    keptScalars[std::size_t(k)] = scalars;
-                else
-                    assembler.addSlice(k, scalars.data());
-            }
-            ctx.progress.step();
-        });
+        ParsedDicomPtr parsed;  // each file is decoded by one thread, once
+        if (const auto it = s.parsed.find(path); it != s.parsed.end())
+            parsed = std::move(it->second);
+        decodeDicomFrames(
+            path, frames, maxFrame,
+            [&](int fr, DecodedFrame& d) {
+                ctx.progress.check();
+                const int k = sliceOfFrame.at(fr);
+                const DicomFrame& h = group.frames[std::size_t(geo.order[std::size_t(k)])];
+                const std::string where =
+                    h.fileFrames > 1 ? path + " frame " + std::to_string(fr + 1) : path;
+                if (d.bitsStored > h.bitsStored) {
+                    warnOnce("JPEG 2000 data has " + std::to_string(d.bitsStored) +
+                             " bits where BitsStored says " + std::to_string(h.bitsStored) +
+                             "; the codestream's precision is used");
+                }
+                // Straight into the volume where the slice is kept as it is.
+                std::uint8_t* direct = geo.resample ? nullptr : assembler.sliceBytes(k);
+                if (direct && color) {
+                    frameToRgb(h, d, direct, where);
+                    assembler.sliceStored(k);
+                } else if (direct) {
+                    frameToVoxels(h, d, type, direct, where);
+                    assembler.sliceStored(k);
+                } else if (color) {
+                    if (rgb.empty()) rgb.resize(plane * 3);
+                    frameToRgb(h, d, rgb.data(), where);
+                    if (geo.resample)
+                        keptRgb[std::size_t(k)] = rgb;
+                    else
+                        assembler.addColorSlice(k, rgb.data());
+                } else {
+                    if (scalars.empty()) scalars.resize(plane);
+                    frameToScalars(h, d, scalars.data(), where);
+                    if (geo.resample)
+                        keptScalars[std::size_t(k)] = scalars;
+                    else
+                        assembler.addSlice(k, scalars.data());
+                }
+                ctx.progress.step();
+            },
+            std::move(parsed));
     });
 
     if (geo.resample) {
