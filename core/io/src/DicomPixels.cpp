@@ -131,13 +131,13 @@ struct SampleMap {
     }
 
     // Whether value() is exactly the integer arithmetic of integralValues (integer slope and
-    // intercept, products well inside double's and I's exact range).
+    // intercept, every intermediate of it well inside I's range and float's exact integers).
     template <typename I>
     bool integral() const {
         if (slope != std::round(slope) || intercept != std::round(intercept)) return false;
         const double top = bitPlane ? 1.0 : std::max(std::abs(lo), std::abs(hi));
         const double reach = top * std::abs(slope) + std::abs(intercept);
-        return bits < 32 && reach < 0.5 * double(std::numeric_limits<I>::max()) &&
+        return bits < 32 && reach < 0.25 * double(std::numeric_limits<I>::max()) &&
                reach < double(1 << 24);  // below 2^24 float holds the integer exactly
     }
 };
@@ -154,7 +154,6 @@ void storeValue(T* out, float v) {
     }
 }
 
-// Values of n samples of type S into out (T), in integer arithmetic of type I.
 template <typename S>
 S sampleAt(const std::uint8_t* bytes, std::size_t i) {
     S s;
@@ -162,29 +161,37 @@ S sampleAt(const std::uint8_t* bytes, std::size_t i) {
     return s;
 }
 
+// Values of n samples of type S into out (T), in integer arithmetic of type I (the narrowest
+// that holds them, so that the loop vectorizes over as many lanes as it can), one expression
+// without branches: the sign extended by (x ^ s) - s, MONOCHROME1's inversion folded into the
+// slope and intercept.
 template <typename S, typename T, typename I>
 void integralValues(const SampleMap& m, const std::uint8_t* src, T* out, std::size_t n) {
-    const auto shift = unsigned(m.shift);
-    const auto mask = I(m.mask);
-    const I sign = m.isSigned ? I(1) << (m.bits - 1) : I(0);  // sign extension: (x ^ s) - s
+    const auto shift = unsigned(m.bitPlane ? 0 : m.shift);
+    const auto mask = I(m.bitPlane ? 0xFFFFFFFFu : m.mask);
+    const I sign = m.isSigned && !m.bitPlane ? I(I(1) << (m.bits - 1)) : I(0);
     const I flip = I(m.lo + m.hi);
-    const bool invert = m.invert;
-    const auto slope = I(m.slope), intercept = I(m.intercept);
-    const I lo = std::is_same_v<T, float> ? std::numeric_limits<I>::lowest()
-                                          : I(std::numeric_limits<T>::lowest());
-    const I hi =
-        std::is_same_v<T, float> ? std::numeric_limits<I>::max() : I(std::numeric_limits<T>::max());
+    const bool invert = m.invert && !m.bitPlane;
+    // (flip - v) * slope + intercept = v * -slope + (flip * slope + intercept)
+    const auto slope = I(invert ? -m.slope : m.slope);
+    const auto intercept = I(invert ? double(flip) * m.slope + m.intercept : m.intercept);
+    // T's range within I's (the values are within I's: integral<I>).
+    using Wide = std::int64_t;
+    const Wide tlo = std::is_same_v<T, float> ? std::numeric_limits<Wide>::lowest()
+                                              : Wide(std::numeric_limits<T>::lowest());
+    const Wide thi = std::is_same_v<T, float> ? std::numeric_limits<Wide>::max()
+                                              : Wide(std::numeric_limits<T>::max());
+    const I lo = I(std::max<Wide>(tlo, std::numeric_limits<I>::lowest()));
+    const I hi = I(std::min<Wide>(thi, std::numeric_limits<I>::max()));
     for (std::size_t i = 0; i < n; ++i) {
-        const S raw = sampleAt<S>(src, i);
-        I v = m.bitPlane ? I(raw) : ((I(raw >> shift) & mask) ^ sign) - sign;
-        if (invert) v = flip - v;
-        v = v * slope + intercept;
-        out[i] = T(std::clamp(v, lo, hi));
+        const I v = I((I(I(sampleAt<S>(src, i) >> shift) & mask) ^ sign) - sign);
+        out[i] = T(std::clamp(I(v * slope + intercept), lo, hi));
     }
 }
 
 template <typename S, typename T>
 void valuesOf(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
+    if (m.integral<std::int16_t>()) return integralValues<S, T, std::int16_t>(m, bytes, out, n);
     if (m.integral<std::int32_t>()) return integralValues<S, T, std::int32_t>(m, bytes, out, n);
     if (m.integral<std::int64_t>()) return integralValues<S, T, std::int64_t>(m, bytes, out, n);
     for (std::size_t i = 0; i < n; ++i) storeValue(out + i, m.value(sampleAt<S>(bytes, i)));
