@@ -1,5 +1,6 @@
 // load_probe: our loader (io::loadVolume) against DCMTK's own decode of the same DICOM files
-// (bench::DcmtkDecode, as `diaphane-cli bench --real` times it), alternated run by run in one
+// (bench::DcmtkDecode, into a series buffer as `diaphane-cli bench --real` times it; also, by CPU
+// time only, into a reused frame buffer), alternated run by run in one
 // process, without rendering anything (issue 16's load goal: ours >= 80 % of DCMTK's
 // throughput). A measuring tool, not a test.
 //
@@ -155,7 +156,7 @@ int main(int argc, char** argv) {
         std::uint64_t hash = 0;
         glm::ivec3 dims(0);
         std::string type;
-        Timing ours, dcmtk, oursCpu, dcmtkCpu;
+        Timing ours, dcmtk, oursCpu, dcmtkCpu, frameCpu;
         double pixelBytes = 0.0;
         std::string dcmtkError;
         try {
@@ -172,6 +173,9 @@ int main(int argc, char** argv) {
                     const DcmtkDecodeResult d = DcmtkDecode::run(files, threads);
                     if (d.ran) {
                         dcmtkCpu.ms.push_back(cpuMs() - cpu);
+                        const double again = cpuMs();
+                        (void)DcmtkDecode::run(files, threads, DcmtkTarget::FrameBuffer);
+                        frameCpu.ms.push_back(cpuMs() - again);
                         dcmtk.ms.push_back(d.ms);
                         pixelBytes = d.pixelBytes;
                     } else {
@@ -200,6 +204,8 @@ int main(int argc, char** argv) {
                 dcmtk.median(), dcmtk.min(), dcmtkCpu.median(), files.size(), pixelBytes / 1e6,
                 100.0 * dcmtk.median() / ours.median(),
                 100.0 * dcmtkCpu.median() / oursCpu.median());
+            std::printf("\n  DCMTK into a reused frame buffer: cpu %.2f ms, ours at %.0f %% by cpu",
+                        frameCpu.median(), 100.0 * frameCpu.median() / oursCpu.median());
         } else if (!dcmtkError.empty()) {
             std::printf("  DCMTK: %s", dcmtkError.c_str());
         }

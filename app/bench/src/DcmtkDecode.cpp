@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 
 #include "bench/FrameTiming.h"
 #include "core/Parallel.h"
+#include "core/VoxelAllocator.h"
 
 #ifdef DIAPHANE_BENCH_HAVE_DCMTK
 #include <dcmtk/config/osconfig.h>
@@ -17,7 +19,8 @@
 
 namespace diaphane::bench {
 
-DcmtkDecodeResult DcmtkDecode::run(const std::vector<std::string>& files, int threads) {
+DcmtkDecodeResult DcmtkDecode::run(const std::vector<std::string>& files, int threads,
+                                   DcmtkTarget target) {
     DcmtkDecodeResult r;
 #ifdef DIAPHANE_BENCH_HAVE_DCMTK
     if (files.empty()) {
@@ -27,6 +30,29 @@ DcmtkDecodeResult DcmtkDecode::run(const std::vector<std::string>& files, int th
     std::atomic<std::uint64_t> bytes{0};
     std::mutex errorMutex;
     const auto start = std::chrono::steady_clock::now();
+    // The series buffer: one slot per file of the first file's pixel data, in voxel memory as
+    // our volumes get it (allocated in the timed part, as our loader allocates its volume).
+    std::uint64_t slot = 0;
+    std::unique_ptr<void, void (*)(void*)> series(nullptr, [](void* p) { freeVoxelBytes(p); });
+    auto pixelBytesOf = [](DcmDataset* ds, DcmPixelData* pixels, Uint32& frameSize) {
+        Sint32 frames = 1;
+        ds->findAndGetSint32(DCM_NumberOfFrames, frames);
+        if (pixels->getUncompressedFrameSize(ds, frameSize).bad()) frameSize = 0;
+        return std::uint64_t(frameSize) * std::uint64_t(std::max<Sint32>(frames, 1));
+    };
+    if (target == DcmtkTarget::SeriesBuffer) {
+        DcmFileFormat file;
+        DcmElement* element = nullptr;
+        // The first file's header only (values over 256 bytes stay in the file).
+        if (file.loadFile(files.front().c_str(), EXS_Unknown, EGL_noChange, 256).good() &&
+            file.getDataset()->findAndGetElement(DCM_PixelData, element).good()) {
+            if (auto* pixels = dynamic_cast<DcmPixelData*>(element)) {
+                Uint32 frameSize = 0;
+                slot = pixelBytesOf(file.getDataset(), pixels, frameSize);
+                if (slot > 0) series.reset(allocateVoxelBytes(slot * files.size()));
+            }
+        }
+    }
     parallelFor(int(files.size()), threads, [&](int i) {
         auto fail = [&](const std::string& why) {
             const std::lock_guard<std::mutex> lock(errorMutex);
@@ -42,18 +68,22 @@ DcmtkDecodeResult DcmtkDecode::run(const std::vector<std::string>& files, int th
         }
         auto* pixels = dynamic_cast<DcmPixelData*>(element);
         if (!pixels) return fail("pixel data of an unexpected class");
-        Sint32 frames = 1;
-        ds->findAndGetSint32(DCM_NumberOfFrames, frames);
         Uint32 frameSize = 0;
-        if (pixels->getUncompressedFrameSize(ds, frameSize).bad() || frameSize == 0) {
-            return fail("no frame size");
-        }
-        std::vector<char> buffer(frameSize + (frameSize & 1));
+        const std::uint64_t fileBytes = pixelBytesOf(ds, pixels, frameSize);
+        if (frameSize == 0) return fail("no frame size");
+        const Uint32 frames = Uint32(fileBytes / frameSize);
+        // Into the file's slot of the series buffer, or (a file larger than its slot, or
+        // FrameBuffer) one frame buffer reused for each frame of the file.
+        char* out = series && fileBytes <= slot && frameSize % 2 == 0
+                        ? static_cast<char*>(series.get()) + std::size_t(i) * slot
+                        : nullptr;
+        std::vector<char> buffer(out ? 0 : frameSize + (frameSize & 1));
         Uint32 fragment = 0;
-        for (Sint32 f = 0; f < std::max<Sint32>(frames, 1); ++f) {
+        for (Uint32 f = 0; f < frames; ++f) {
             OFString colourModel;
+            char* to = out ? out + std::size_t(f) * frameSize : buffer.data();
             const OFCondition c = pixels->getUncompressedFrame(
-                ds, Uint32(f), fragment, buffer.data(), Uint32(buffer.size()), colourModel);
+                ds, f, fragment, to, out ? frameSize : Uint32(buffer.size()), colourModel);
             if (c.bad()) return fail(c.text());
             bytes += frameSize;
         }
@@ -65,6 +95,7 @@ DcmtkDecodeResult DcmtkDecode::run(const std::vector<std::string>& files, int th
 #else
     (void)files;
     (void)threads;
+    (void)target;
     r.error = "this build has no DCMTK";
 #endif
     return r;
