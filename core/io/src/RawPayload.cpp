@@ -236,12 +236,23 @@ void readPayload(ByteSource& source, const RawPayload& p, VolumeAssembler& assem
     bool precisionLost = false;
     const bool wide = esize >= 4 && p.element != ElementType::Float32;
 
+    // Stored values that are the volume's as they are (8- and 16-bit integers, no rescale) are
+    // read straight into their slice of the volume where it is kept as it is, and put in host
+    // byte order there: what the float slice below would have stored, without it.
+    const bool sameType =
+        (p.element == ElementType::UInt8 && assembler.type() == ScalarType::UInt8) ||
+        (p.element == ElementType::Int16 && assembler.type() == ScalarType::Int16) ||
+        (p.element == ElementType::UInt16 && assembler.type() == ScalarType::UInt16);
+    const bool inPlace =
+        sameType && !p.ascii && p.components == 1 && p.slope == 1.0 && p.intercept == 0.0;
+
     progress.beginStage("reading voxels", 0.95, std::size_t(p.dims.z));
     for (int k = 0; k < p.dims.z; ++k) {
+        std::uint8_t* direct = inPlace ? assembler.sliceBytes(k) : nullptr;
         try {
             if (!p.ascii) {
                 if (assembler.wantsSlice(k))
-                    source.read(raw.data(), raw.size());
+                    source.read(direct ? direct : raw.data(), raw.size());
                 else
                     source.skip(raw.size());
             }
@@ -251,6 +262,15 @@ void readPayload(ByteSource& source, const RawPayload& p, VolumeAssembler& assem
                                 e.shortBytes() + std::uint64_t(p.dims.z - 1 - k) * raw.size());
         }
         if (!assembler.wantsSlice(k) && !p.ascii) {
+            progress.step();
+            continue;
+        }
+        if (direct) {
+            if (swap && esize == 2) {
+                for (std::size_t i = 0; i + 1 < raw.size(); i += 2)
+                    std::swap(direct[i], direct[i + 1]);
+            }
+            assembler.sliceStored(k);
             progress.step();
             continue;
         }
