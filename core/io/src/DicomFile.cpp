@@ -140,6 +140,8 @@ struct ParsedDicom {
     std::string damaged;              // why only the header could be read
     E_TransferSyntax xfer = EXS_Unknown;
     std::string tsUid;
+    /// The file's first frame as readDicomHeader read it (kept with the file for the decode).
+    std::vector<DicomFrame> first;
 };
 
 void ParsedDicomDeleter::operator()(ParsedDicom* p) const { delete p; }
@@ -405,7 +407,10 @@ DicomHeader readDicomHeader(const std::string& path, bool keepParsed) {
     DicomHeader h;
     h.frames = framesOf(l, path, h.notImage);
     // A damaged file is parsed again (strictly) if its frames are ever decoded.
-    if (keepParsed && !h.frames.empty() && l.damaged.empty()) h.parsed = std::move(parsed);
+    if (keepParsed && !h.frames.empty() && l.damaged.empty()) {
+        l.first.assign(h.frames.begin(), h.frames.begin() + 1);
+        h.parsed = std::move(parsed);
+    }
     return h;
 }
 
@@ -417,7 +422,7 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
     }
     ParsedDicom& l = *parsed;
     std::string notImage;
-    const std::vector<DicomFrame> header = framesOf(l, path, notImage);
+    const std::vector<DicomFrame> header = l.first.empty() ? framesOf(l, path, notImage) : l.first;
     if (header.empty()) throw Error(path, notImage);
     const DicomFrame& h = header.front();
     const std::string ts = h.transferSyntaxName;
