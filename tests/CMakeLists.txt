@@ -121,6 +121,7 @@ if(TARGET diaphane_io)
         io/DicomSyntheticTest.cpp
         io/DicomTest.cpp
         io/DicomTextTest.cpp
+        io/DicomVoxelsTest.cpp
         io/DicomWriter.cpp
         io/ExampleExposureTest.cpp
         io/IoTestUtil.cpp
