@@ -47,17 +47,19 @@ struct Target {
 
 std::vector<std::string> dicomFilesUnder(const std::string& root) {
     std::vector<std::string> out;
+    auto take = [&](const fs::path& f) {
+        std::ifstream in(f, std::ios::binary);
+        char head[132] = {};
+        in.read(head, sizeof head);
+        if (in.gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0)
+            out.push_back(f.string());
+    };
     std::error_code ec;
     if (!fs::is_directory(root, ec)) {
-        if (fs::is_regular_file(root, ec)) out.push_back(root);
+        if (fs::is_regular_file(root, ec)) take(root);
     } else {
         for (const auto& e : fs::recursive_directory_iterator(root, ec)) {
-            if (!e.is_regular_file()) continue;
-            std::ifstream in(e.path(), std::ios::binary);
-            char head[132] = {};
-            in.read(head, sizeof head);
-            if (in.gcount() == 132 && std::memcmp(head + 128, "DICM", 4) == 0)
-                out.push_back(e.path().string());
+            if (e.is_regular_file()) take(e.path());
         }
     }
     std::sort(out.begin(), out.end());
