@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -151,9 +152,10 @@ namespace {
 // Throws unless the file parses. With allowDamaged, a file whose header parsed but whose
 // reading failed after it (a truncated copy ends inside its pixel data) is kept, with why in
 // l.damaged, so that the series can say which of its slices is damaged.
-void load(const std::string& path, ParsedDicom& l, bool allowDamaged = false) {
+void load(const std::string& path, ParsedDicom& l, bool allowDamaged = false,
+          const std::string* knownPrefix = nullptr) {
     initDcmtk();
-    const std::string prefix = readFilePrefix(path, 256);
+    const std::string prefix = knownPrefix ? *knownPrefix : readFilePrefix(path, 256);
     if (!looksLikeDicom(prefix)) {
         ReadOnlyFile probe(path);  // a clear error for missing or unreadable files
         throw Error(path, "not a DICOM file (no DICM marker and no DICOM tags at the start)");
@@ -400,10 +402,10 @@ bool looksLikeDicom(const std::string& p) {
     return vr || lenLe < 0x10000;
 }
 
-DicomHeader readDicomHeader(const std::string& path, bool keepParsed) {
+DicomHeader readDicomHeader(const std::string& path, bool keepParsed, const std::string* prefix) {
     ParsedDicomPtr parsed(new ParsedDicom);
     ParsedDicom& l = *parsed;
-    load(path, l, true);
+    load(path, l, true, prefix);
     DicomHeader h;
     h.frames = framesOf(l, path, h.notImage);
     // A damaged file is parsed again (strictly) if its frames are ever decoded.
@@ -448,9 +450,11 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                                        : frameBytes * std::uint64_t(h.fileFrames);
         const std::uint64_t have = element->getLength();
         // A deflated dataset is inflated in memory and may be larger than its file.
-        ReadOnlyFile probe(path);
+        std::error_code ec;
+        std::uint64_t fileSize = std::filesystem::file_size(path, ec);
+        if (ec) fileSize = ReadOnlyFile(path).size();  // an error naming the file, or the size
         const bool deflated = l.xfer == EXS_DeflatedLittleEndianExplicit;
-        if (have < need || (!deflated && have > probe.size())) {
+        if (have < need || (!deflated && have > fileSize)) {
             throw Error(path, "pixel data holds " + std::to_string(have) +
                                   " bytes, the header declares " + std::to_string(h.fileFrames) +
                                   " frame(s) of " + std::to_string(h.columns) + "x" +

@@ -39,7 +39,9 @@ struct DicomHeader {
 
 /// Throws diaphane::Error naming the file when it is not a readable DICOM file. A file whose
 /// header reads but whose pixel data does not gives frames with DicomFrame::damaged set.
-DicomHeader readDicomHeader(const std::string& path, bool keepParsed = false);
+/// prefix: the file's first 256 bytes, when the caller has read them already.
+DicomHeader readDicomHeader(const std::string& path, bool keepParsed = false,
+                            const std::string* prefix = nullptr);
 
 /// One decoded frame: samples in host byte order, 1, 2 or 4 bytes each (1-bit data unpacked
 /// to one byte per pixel), interleaved unless planarConfiguration is 1. They are in bytes, or,

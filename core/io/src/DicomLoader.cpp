@@ -65,12 +65,13 @@ Scan scan(LoadContext& ctx, bool keepParsed) {
     ctx.progress.beginStage("reading DICOM headers", 0.1, files.size());
     parallelFor(int(files.size()), r.threads, [&](int i) {
         const std::string& f = files[std::size_t(i)];
-        const bool isDicom = looksLikeDicom(readFilePrefix(f, 256));
+        const std::string prefix = readFilePrefix(f, 256);
+        const bool isDicom = looksLikeDicom(prefix);
         dicom[std::size_t(i)] = isDicom ? 1 : 0;
         // In a folder, other files are skipped; a single file must be DICOM: say why it is not.
         if (isDicom || !folder) {
             try {
-                headers[std::size_t(i)] = readDicomHeader(f, keepParsed);
+                headers[std::size_t(i)] = readDicomHeader(f, keepParsed, &prefix);
             } catch (const Error& e) {
                 errors[std::size_t(i)] = e.what();
             } catch (const std::bad_alloc&) {
