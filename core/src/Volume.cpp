@@ -269,11 +269,39 @@ glm::vec3 Volume::gradientAt(glm::vec3 voxel) const {
     return g;
 }
 
+namespace {
+
+// Minimum and maximum of n integer voxels, in their own type (a loop that vectorizes).
+template <typename T>
+glm::dvec2 integerRange(const std::uint8_t* bytes, std::size_t n) {
+    T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+    for (std::size_t i = 0; i < n; ++i) {
+        const T v = loadAs<T>(bytes + i * sizeof(T));
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    return {double(lo), double(hi)};
+}
+
+}  // namespace
+
 glm::dvec2 Volume::valueRange() const {
+    const std::size_t n = empty() ? 0 : voxelCount();
+    if (n == 0) return glm::dvec2(0.0);
+    switch (type_) {
+        case ScalarType::UInt8:
+            return integerRange<std::uint8_t>(bytes(), n);
+        case ScalarType::Int16:
+            return integerRange<std::int16_t>(bytes(), n);
+        case ScalarType::UInt16:
+            return integerRange<std::uint16_t>(bytes(), n);
+        case ScalarType::Float32:
+        case ScalarType::RGB8:
+            break;
+    }
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
-    const std::size_t n = voxelCount();
-    for (std::size_t idx = 0; idx < n && !empty(); ++idx) {
+    for (std::size_t idx = 0; idx < n; ++idx) {
         const double v = scalarAt(idx);
         if (!std::isfinite(v)) continue;
         lo = std::min(lo, v);
