@@ -173,7 +173,8 @@ void RealReport::write(const std::string& path, const BenchReport& r,
              load)
       << "\nOurs: io::loadVolume (parse, decode, sort, assemble the volume), median of the runs "
          "after the first; DCMTK: DcmFileFormat::loadFile and getUncompressedFrame per file on the "
-         "same threads, alternated with ours (DcmtkDecode.h). Goal: ours >= 80%.\n\n";
+         "same threads into one buffer for the series (nothing sorted, placed or rescaled), "
+         "alternated with ours (DcmtkDecode.h). Goal: ours >= 80%.\n\n";
 
     s << "## Scenes\n\n";
     std::vector<std::vector<std::string>> scenes;
