@@ -3,6 +3,7 @@
 // DCMTK needs its configuration header first.
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfcache.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcpixel.h>
@@ -417,7 +418,8 @@ DicomHeader readDicomHeader(const std::string& path, bool keepParsed, const std:
 }
 
 void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
-                       const std::function<void(int, DecodedFrame&)>& sink, ParsedDicomPtr parsed) {
+                       const std::function<void(int, DecodedFrame&)>& sink, ParsedDicomPtr parsed,
+                       const std::function<std::uint8_t*(int, std::size_t)>& place) {
     if (!parsed) {
         parsed.reset(new ParsedDicom);
         load(path, *parsed);
@@ -462,21 +464,30 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                                   " at " + std::to_string(h.bitsAllocated) + " bits (" +
                                   std::to_string(need) + " bytes)");
         }
-        const std::uint8_t* data = nullptr;
-        if (bps == 1) {
-            Uint8* d = nullptr;
-            if (element->getUint8Array(d).bad() || !d)
-                throw Error(path, "cannot read the pixel data");
-            data = d;
-        } else {
-            Uint16* d = nullptr;
-            if (element->getUint16Array(d).bad() || !d)
-                throw Error(path, "cannot read the pixel data");
-            data = reinterpret_cast<const std::uint8_t*>(d);
-        }
+        // The whole pixel data in memory, read by DCMTK when a frame first needs it.
+        const std::uint8_t* all = nullptr;
+        auto loaded = [&]() -> const std::uint8_t* {
+            if (all) return all;
+            if (bps == 1) {
+                Uint8* d = nullptr;
+                if (element->getUint8Array(d).bad() || !d)
+                    throw Error(path, "cannot read the pixel data");
+                all = d;
+            } else {
+                Uint16* d = nullptr;
+                if (element->getUint16Array(d).bad() || !d)
+                    throw Error(path, "cannot read the pixel data");
+                all = reinterpret_cast<const std::uint8_t*>(d);
+            }
+            return all;
+        };
         // DCMTK swaps 16-bit words to host order; 32-bit big-endian values then have their
         // two words in the wrong order.
         const bool swapWords = bps == 4 && DcmXfer(l.xfer).getByteOrder() == EBO_BigEndian;
+        // Samples already in host order may be read from the file straight into the caller's
+        // buffer (place), one frame at a time, without DCMTK's copy of the whole pixel data.
+        const bool hostOrder = DcmXfer(l.xfer).getByteOrder() == gLocalByteOrder && bps <= 2;
+        DcmFileCache cache;
         for (int f : frames) {
             DecodedFrame d;
             d.bytesPerSample = bps;
@@ -485,7 +496,19 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
             d.bitsStored = h.bitsStored;
             d.chromaSubsampled =
                 h.photometric == "YBR_FULL_422" || h.photometric == "YBR_PARTIAL_422";
-            if (h.bitsAllocated == 1) {
+            std::uint8_t* to = h.bitsAllocated != 1 && hostOrder && place
+                                   ? place(f, std::size_t(frameBytes))
+                                   : nullptr;
+            if (to) {
+                if (element
+                        ->getPartialValue(to, Uint32(std::uint64_t(f) * frameBytes),
+                                          Uint32(frameBytes), &cache)
+                        .bad())
+                    throw Error(path, "cannot read the pixel data");
+                d.view = to;
+                d.viewSize = std::size_t(frameBytes);
+            } else if (h.bitsAllocated == 1) {
+                const std::uint8_t* data = loaded();
                 d.bytes.resize(std::size_t(pixels));
                 const std::uint64_t bit0 = std::uint64_t(f) * pixels;
                 for (std::uint64_t p = 0; p < pixels; ++p) {
@@ -493,10 +516,10 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                     d.bytes[std::size_t(p)] = (data[bit >> 3] >> (bit & 7)) & 1;
                 }
             } else if (!swapWords) {
-                d.view = data + std::size_t(f) * std::size_t(frameBytes);
+                d.view = loaded() + std::size_t(f) * std::size_t(frameBytes);
                 d.viewSize = std::size_t(frameBytes);
             } else {
-                const std::uint8_t* src = data + std::size_t(f) * std::size_t(frameBytes);
+                const std::uint8_t* src = loaded() + std::size_t(f) * std::size_t(frameBytes);
                 d.bytes.assign(src, src + frameBytes);
                 for (std::size_t i = 0; i + 3 < d.bytes.size(); i += 4) {
                     std::swap(d.bytes[i], d.bytes[i + 2]);

@@ -67,9 +67,13 @@ void checkPixelData(const DicomFrame& header, std::size_t maxFrameBytes);
 /// Decodes the given frames (indices within the file) in increasing order and hands each to
 /// sink. A frame larger than maxFrameBytes is refused before decoding. Throws diaphane::Error
 /// naming the file and the frame. With parsed (readDicomHeader's of this path), the file is not
-/// parsed again; it and the pixel data it read are freed on return.
-void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
-                       const std::function<void(int frame, DecodedFrame& decoded)>& sink,
-                       ParsedDicomPtr parsed = {});
+/// parsed again; it and the pixel data it read are freed on return. With place, uncompressed
+/// samples already in host byte order are read from the file into the buffer place(frame,
+/// bytes) returns (the frame's slice of a volume; null: not there), and the decoded frame views
+/// that buffer (the sink may convert them in place).
+void decodeDicomFrames(
+    const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
+    const std::function<void(int frame, DecodedFrame& decoded)>& sink, ParsedDicomPtr parsed = {},
+    const std::function<std::uint8_t*(int frame, std::size_t bytes)>& place = {});
 
 }  // namespace diaphane::io

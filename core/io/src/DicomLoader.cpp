@@ -345,6 +345,11 @@ LoadedVolume loadDicom(LoadContext& ctx) {
         }
         std::vector<float> scalars;  // a slice that is resampled or reduced
         std::vector<std::uint8_t> rgb;
+        // Samples as wide as the voxels are read into their slice and converted there.
+        auto place = [&](int fr, std::size_t bytes) -> std::uint8_t* {
+            if (color || geo.resample || bytes != plane * bytesPerVoxel(type)) return nullptr;
+            return assembler.sliceBytes(sliceOfFrame.at(fr));
+        };
         ParsedDicomPtr parsed;  // each file is decoded by one thread, once
         if (const auto it = s.parsed.find(path); it != s.parsed.end())
             parsed = std::move(it->second);
@@ -386,7 +391,7 @@ LoadedVolume loadDicom(LoadContext& ctx) {
                 }
                 ctx.progress.step();
             },
-            std::move(parsed));
+            std::move(parsed), place);
     });
 
     if (geo.resample) {

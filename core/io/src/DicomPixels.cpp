@@ -165,8 +165,11 @@ S sampleAt(const std::uint8_t* bytes, std::size_t i) {
 // that holds them, so that the loop vectorizes over as many lanes as it can), one expression
 // without branches: the sign extended by (x ^ s) - s, MONOCHROME1's inversion folded into the
 // slope and intercept.
-template <typename S, typename T, typename I>
-void integralValues(const SampleMap& m, const std::uint8_t* src, T* out, std::size_t n) {
+template <typename S, typename T, typename I, bool InPlace>
+void integralValues(const SampleMap& m, const std::uint8_t* source, T* out, std::size_t n) {
+    // In place (samples and voxels of one size in one buffer): one pointer, so that the compiler
+    // sees each voxel replace its own sample and vectorizes without an overlap check.
+    const std::uint8_t* src = InPlace ? reinterpret_cast<const std::uint8_t*>(out) : source;
     const auto shift = unsigned(m.bitPlane ? 0 : m.shift);
     const auto mask = I(m.bitPlane ? 0xFFFFFFFFu : m.mask);
     const I sign = m.isSigned && !m.bitPlane ? I(I(1) << (m.bits - 1)) : I(0);
@@ -191,9 +194,23 @@ void integralValues(const SampleMap& m, const std::uint8_t* src, T* out, std::si
 
 template <typename S, typename T>
 void valuesOf(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
-    if (m.integral<std::int16_t>()) return integralValues<S, T, std::int16_t>(m, bytes, out, n);
-    if (m.integral<std::int32_t>()) return integralValues<S, T, std::int32_t>(m, bytes, out, n);
-    if (m.integral<std::int64_t>()) return integralValues<S, T, std::int64_t>(m, bytes, out, n);
+    if (static_cast<const void*>(bytes) == static_cast<const void*>(out)) {
+        if constexpr (sizeof(S) == sizeof(T)) {
+            if (m.integral<std::int16_t>())
+                return integralValues<S, T, std::int16_t, true>(m, bytes, out, n);
+            if (m.integral<std::int32_t>())
+                return integralValues<S, T, std::int32_t, true>(m, bytes, out, n);
+            if (m.integral<std::int64_t>())
+                return integralValues<S, T, std::int64_t, true>(m, bytes, out, n);
+        }
+    }
+    if (m.integral<std::int16_t>())
+        return integralValues<S, T, std::int16_t, false>(m, bytes, out, n);
+    if (m.integral<std::int32_t>())
+        return integralValues<S, T, std::int32_t, false>(m, bytes, out, n);
+    if (m.integral<std::int64_t>())
+        return integralValues<S, T, std::int64_t, false>(m, bytes, out, n);
+    // Voxel i is written after sample i is read: also in place when their sizes are equal.
     for (std::size_t i = 0; i < n; ++i) storeValue(out + i, m.value(sampleAt<S>(bytes, i)));
 }
 

@@ -27,7 +27,8 @@ void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
 
 /// Voxels of one frame into out as type (UInt8, Int16, UInt16 or Float32): the values
 /// frameToScalars gives, rounded to the nearest and clamped to the type as VolumeAssembler
-/// stores a float slice, without the float slice (integer arithmetic where it is exact).
+/// stores a float slice, without the float slice (integer arithmetic where it is exact). d may
+/// view out itself when its samples are as wide as the voxels (converted in place).
 void frameToVoxels(const DicomFrame& h, const DecodedFrame& d, ScalarType type, std::uint8_t* out,
                    const std::string& subject);
 
