@@ -177,3 +177,36 @@ TEST(DicomVoxels, BitPlanesAndJpeg2000PrecisionAndViews) {
                                reinterpret_cast<std::uint8_t*>(a.data()), "short"),
                  std::exception);
 }
+
+TEST(DicomVoxels, InPlaceConversionGivesTheSameVoxels) {
+    // The loader reads 16-bit samples into their int16 slice and converts them there: the frame
+    // views its own output.
+    std::mt19937 rng(11);
+    for (const int sign : {0, 1}) {
+        for (const char* photometric : {"MONOCHROME2", "MONOCHROME1"}) {
+            for (const double slope : {1.0, 2.0, 0.5}) {
+                DicomFrame h;
+                h.bitsAllocated = 16;
+                h.bitsStored = 12;
+                h.highBit = 11;
+                h.pixelRepresentation = sign;
+                h.photometric = photometric;
+                h.slope = slope;
+                h.intercept = -1024;
+                const DecodedFrame d = framesOfAllValues(h, 2, rng);
+                for (const ScalarType t : {ScalarType::Int16, ScalarType::UInt16}) {
+                    std::vector<std::uint8_t> apart(d.bytes.size());
+                    frameToVoxels(h, d, t, apart.data(), "apart");
+                    std::vector<std::uint8_t> same = d.bytes;
+                    DecodedFrame view = d;
+                    view.bytes.clear();
+                    view.view = same.data();
+                    view.viewSize = same.size();
+                    frameToVoxels(h, view, t, same.data(), "in place");
+                    EXPECT_EQ(same, apart) << photometric << " signed " << sign << " slope "
+                                           << slope << " as " << scalarTypeName(t);
+                }
+            }
+        }
+    }
+}
