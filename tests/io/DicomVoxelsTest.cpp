@@ -71,6 +71,17 @@ DecodedFrame framesOfAllValues(DicomFrame& h, int bytesPerSample, std::mt19937& 
     return d;
 }
 
+DicomFrame monochrome(int allocated, int stored, int high, double slope, double intercept) {
+    DicomFrame h;
+    h.bitsAllocated = allocated;
+    h.bitsStored = stored;
+    h.highBit = high;
+    h.photometric = "MONOCHROME2";
+    h.slope = slope;
+    h.intercept = intercept;
+    return h;
+}
+
 }  // namespace
 
 TEST(DicomVoxels, FrameToVoxelsStoresWhatTheFloatSliceStored) {
@@ -90,14 +101,10 @@ TEST(DicomVoxels, FrameToVoxelsStoresWhatTheFloatSliceStored) {
                 for (const int sign : {0, 1}) {
                     for (const char* photometric : {"MONOCHROME2", "MONOCHROME1"}) {
                         for (const auto& r : rescales) {
-                            DicomFrame h;
-                            h.bitsAllocated = allocated;
-                            h.bitsStored = stored;
-                            h.highBit = high;
+                            DicomFrame h =
+                                monochrome(allocated, stored, high, r.slope, r.intercept);
                             h.pixelRepresentation = sign;
                             h.photometric = photometric;
-                            h.slope = r.slope;
-                            h.intercept = r.intercept;
                             const DecodedFrame d = framesOfAllValues(h, bytesPerSample, rng);
                             const std::string what =
                                 std::to_string(allocated) + "/" + std::to_string(stored) + "/" +
@@ -134,28 +141,16 @@ TEST(DicomVoxels, FrameToVoxelsStoresWhatTheFloatSliceStored) {
 
 TEST(DicomVoxels, BitPlanesAndJpeg2000PrecisionAndViews) {
     // 1-bit data: one byte per pixel, 0 or 1.
-    DicomFrame h;
-    h.bitsAllocated = 1;
-    h.bitsStored = 1;
-    h.highBit = 0;
-    h.photometric = "MONOCHROME2";
+    DicomFrame h = monochrome(1, 1, 0, 200, 10);
     h.rows = 4;
     h.columns = 4;
-    h.slope = 200;
-    h.intercept = 10;
     DecodedFrame bits;
     bits.bitsStored = 1;
     bits.bytes = {0, 1, 1, 0, 1, 1, 1, 0, 0, 0, 1, 0, 1, 0, 1, 1};
     expectSame<std::uint8_t>(h, bits, ScalarType::UInt8, "bit plane");
     expectSame<std::int16_t>(h, bits, ScalarType::Int16, "bit plane");
     // JPEG 2000 with a wider codestream than BitsStored: values at bit 0, not at HighBit.
-    DicomFrame j;
-    j.bitsAllocated = 16;
-    j.bitsStored = 12;
-    j.highBit = 11;
-    j.photometric = "MONOCHROME2";
-    j.slope = 1;
-    j.intercept = -1024;
+    DicomFrame j = monochrome(16, 12, 11, 1, -1024);
     std::mt19937 rng(3);
     DecodedFrame wide = framesOfAllValues(j, 2, rng);
     wide.bitsStored = 16;
@@ -185,14 +180,9 @@ TEST(DicomVoxels, InPlaceConversionGivesTheSameVoxels) {
     for (const int sign : {0, 1}) {
         for (const char* photometric : {"MONOCHROME2", "MONOCHROME1"}) {
             for (const double slope : {1.0, 2.0, 0.5}) {
-                DicomFrame h;
-                h.bitsAllocated = 16;
-                h.bitsStored = 12;
-                h.highBit = 11;
+                DicomFrame h = monochrome(16, 12, 11, slope, -1024);
                 h.pixelRepresentation = sign;
                 h.photometric = photometric;
-                h.slope = slope;
-                h.intercept = -1024;
                 const DecodedFrame d = framesOfAllValues(h, 2, rng);
                 for (const ScalarType t : {ScalarType::Int16, ScalarType::UInt16}) {
                     std::vector<std::uint8_t> apart(d.bytes.size());

@@ -192,24 +192,29 @@ void integralValues(const SampleMap& m, const std::uint8_t* source, T* out, std:
     }
 }
 
+// integralValues in the narrowest exact integer type; false where none is exact.
+template <typename S, typename T, bool InPlace>
+bool integralIfExact(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
+    if (m.integral<std::int16_t>()) {
+        integralValues<S, T, std::int16_t, InPlace>(m, bytes, out, n);
+    } else if (m.integral<std::int32_t>()) {
+        integralValues<S, T, std::int32_t, InPlace>(m, bytes, out, n);
+    } else if (m.integral<std::int64_t>()) {
+        integralValues<S, T, std::int64_t, InPlace>(m, bytes, out, n);
+    } else {
+        return false;
+    }
+    return true;
+}
+
 template <typename S, typename T>
 void valuesOf(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
-    if (static_cast<const void*>(bytes) == static_cast<const void*>(out)) {
-        if constexpr (sizeof(S) == sizeof(T)) {
-            if (m.integral<std::int16_t>())
-                return integralValues<S, T, std::int16_t, true>(m, bytes, out, n);
-            if (m.integral<std::int32_t>())
-                return integralValues<S, T, std::int32_t, true>(m, bytes, out, n);
-            if (m.integral<std::int64_t>())
-                return integralValues<S, T, std::int64_t, true>(m, bytes, out, n);
-        }
+    if constexpr (sizeof(S) == sizeof(T)) {
+        if (static_cast<const void*>(bytes) == static_cast<const void*>(out) &&
+            integralIfExact<S, T, true>(m, bytes, out, n))
+            return;
     }
-    if (m.integral<std::int16_t>())
-        return integralValues<S, T, std::int16_t, false>(m, bytes, out, n);
-    if (m.integral<std::int32_t>())
-        return integralValues<S, T, std::int32_t, false>(m, bytes, out, n);
-    if (m.integral<std::int64_t>())
-        return integralValues<S, T, std::int64_t, false>(m, bytes, out, n);
+    if (integralIfExact<S, T, false>(m, bytes, out, n)) return;
     // Voxel i is written after sample i is read: also in place when their sizes are equal.
     for (std::size_t i = 0; i < n; ++i) storeValue(out + i, m.value(sampleAt<S>(bytes, i)));
 }
