@@ -50,13 +50,19 @@ std::size_t Volume::checkedVoxelCount(glm::ivec3 dims, std::size_t bytesPerVoxel
 
 Volume::Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes) : dims_(dims), type_(type) {
     const std::size_t count = checkedVoxelCount(dims, bytesPerVoxel(type), maxBytes);
-    data_ = std::make_shared<std::vector<std::uint8_t>>(count * bytesPerVoxel(type), 0);
+    data_ = std::make_shared<Bytes>(count * bytesPerVoxel(type), std::uint8_t(0));
+}
+
+Volume::Volume(glm::ivec3 dims, ScalarType type, std::size_t maxBytes, Uninitialized)
+    : dims_(dims), type_(type) {
+    const std::size_t count = checkedVoxelCount(dims, bytesPerVoxel(type), maxBytes);
+    data_ = std::make_shared<Bytes>(count * bytesPerVoxel(type));
 }
 
 std::uint8_t* Volume::bytes() {
     if (!data_) return nullptr;
     // use_count() is exact enough here: only this volume can make it rise from 1.
-    if (data_.use_count() > 1) data_ = std::make_shared<std::vector<std::uint8_t>>(*data_);
+    if (data_.use_count() > 1) data_ = std::make_shared<Bytes>(*data_);
     return data_->data();
 }
 
@@ -263,11 +269,39 @@ glm::vec3 Volume::gradientAt(glm::vec3 voxel) const {
     return g;
 }
 
+namespace {
+
+// Minimum and maximum of n integer voxels, in their own type (a loop that vectorizes).
+template <typename T>
+glm::dvec2 integerRange(const std::uint8_t* bytes, std::size_t n) {
+    T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+    for (std::size_t i = 0; i < n; ++i) {
+        const T v = loadAs<T>(bytes + i * sizeof(T));
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    return {double(lo), double(hi)};
+}
+
+}  // namespace
+
 glm::dvec2 Volume::valueRange() const {
+    const std::size_t n = empty() ? 0 : voxelCount();
+    if (n == 0) return glm::dvec2(0.0);
+    switch (type_) {
+        case ScalarType::UInt8:
+            return integerRange<std::uint8_t>(bytes(), n);
+        case ScalarType::Int16:
+            return integerRange<std::int16_t>(bytes(), n);
+        case ScalarType::UInt16:
+            return integerRange<std::uint16_t>(bytes(), n);
+        case ScalarType::Float32:
+        case ScalarType::RGB8:
+            break;
+    }
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
-    const std::size_t n = voxelCount();
-    for (std::size_t idx = 0; idx < n && !empty(); ++idx) {
+    for (std::size_t idx = 0; idx < n; ++idx) {
         const double v = scalarAt(idx);
         if (!std::isfinite(v)) continue;
         lo = std::min(lo, v);

@@ -3,6 +3,7 @@
 // DCMTK needs its configuration header first.
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfcache.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcpixel.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -131,21 +133,30 @@ bool isJpeg2000(E_TransferSyntax x) {
            x == EXS_JPEG2000MulticomponentLosslessOnly || x == EXS_JPEG2000Multicomponent;
 }
 
-struct Loaded {
+}  // namespace
+
+struct ParsedDicom {
     DcmFileFormat file;
     DcmDataset* ds = nullptr;
     std::unique_ptr<DicomText> text;  // the dataset's Specific Character Set
     std::string damaged;              // why only the header could be read
     E_TransferSyntax xfer = EXS_Unknown;
     std::string tsUid;
+    /// The file's first frame as readDicomHeader read it (kept with the file for the decode).
+    std::vector<DicomFrame> first;
 };
+
+void ParsedDicomDeleter::operator()(ParsedDicom* p) const { delete p; }
+
+namespace {
 
 // Throws unless the file parses. With allowDamaged, a file whose header parsed but whose
 // reading failed after it (a truncated copy ends inside its pixel data) is kept, with why in
 // l.damaged, so that the series can say which of its slices is damaged.
-void load(const std::string& path, Loaded& l, bool allowDamaged = false) {
+void load(const std::string& path, ParsedDicom& l, bool allowDamaged = false,
+          const std::string* knownPrefix = nullptr) {
     initDcmtk();
-    const std::string prefix = readFilePrefix(path, 256);
+    const std::string prefix = knownPrefix ? *knownPrefix : readFilePrefix(path, 256);
     if (!looksLikeDicom(prefix)) {
         ReadOnlyFile probe(path);  // a clear error for missing or unreadable files
         throw Error(path, "not a DICOM file (no DICM marker and no DICOM tags at the start)");
@@ -172,7 +183,7 @@ void load(const std::string& path, Loaded& l, bool allowDamaged = false) {
     if (l.tsUid.empty() && l.xfer != EXS_Unknown) l.tsUid = DcmXfer(l.xfer).getXferID();
 }
 
-std::vector<DicomFrame> framesOf(Loaded& l, const std::string& path, std::string& notImage) {
+std::vector<DicomFrame> framesOf(ParsedDicom& l, const std::string& path, std::string& notImage) {
     DcmDataset* ds = l.ds;
     DicomFrame f;
     f.path = path;
@@ -392,20 +403,30 @@ bool looksLikeDicom(const std::string& p) {
     return vr || lenLe < 0x10000;
 }
 
-DicomHeader readDicomHeader(const std::string& path) {
-    Loaded l;
-    load(path, l, true);
+DicomHeader readDicomHeader(const std::string& path, bool keepParsed, const std::string* prefix) {
+    ParsedDicomPtr parsed(new ParsedDicom);
+    ParsedDicom& l = *parsed;
+    load(path, l, true, prefix);
     DicomHeader h;
     h.frames = framesOf(l, path, h.notImage);
+    // A damaged file is parsed again (strictly) if its frames are ever decoded.
+    if (keepParsed && !h.frames.empty() && l.damaged.empty()) {
+        l.first.assign(h.frames.begin(), h.frames.begin() + 1);
+        h.parsed = std::move(parsed);
+    }
     return h;
 }
 
 void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::size_t maxFrameBytes,
-                       const std::function<void(int, DecodedFrame&)>& sink) {
-    Loaded l;
-    load(path, l);
+                       const std::function<void(int, DecodedFrame&)>& sink, ParsedDicomPtr parsed,
+                       const std::function<std::uint8_t*(int, std::size_t)>& place) {
+    if (!parsed) {
+        parsed.reset(new ParsedDicom);
+        load(path, *parsed);
+    }
+    ParsedDicom& l = *parsed;
     std::string notImage;
-    const std::vector<DicomFrame> header = framesOf(l, path, notImage);
+    const std::vector<DicomFrame> header = l.first.empty() ? framesOf(l, path, notImage) : l.first;
     if (header.empty()) throw Error(path, notImage);
     const DicomFrame& h = header.front();
     const std::string ts = h.transferSyntaxName;
@@ -431,9 +452,11 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                                        : frameBytes * std::uint64_t(h.fileFrames);
         const std::uint64_t have = element->getLength();
         // A deflated dataset is inflated in memory and may be larger than its file.
-        ReadOnlyFile probe(path);
+        std::error_code ec;
+        std::uint64_t fileSize = std::filesystem::file_size(path, ec);
+        if (ec) fileSize = ReadOnlyFile(path).size();  // an error naming the file, or the size
         const bool deflated = l.xfer == EXS_DeflatedLittleEndianExplicit;
-        if (have < need || (!deflated && have > probe.size())) {
+        if (have < need || (!deflated && have > fileSize)) {
             throw Error(path, "pixel data holds " + std::to_string(have) +
                                   " bytes, the header declares " + std::to_string(h.fileFrames) +
                                   " frame(s) of " + std::to_string(h.columns) + "x" +
@@ -441,21 +464,30 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                                   " at " + std::to_string(h.bitsAllocated) + " bits (" +
                                   std::to_string(need) + " bytes)");
         }
-        const std::uint8_t* data = nullptr;
-        if (bps == 1) {
-            Uint8* d = nullptr;
-            if (element->getUint8Array(d).bad() || !d)
-                throw Error(path, "cannot read the pixel data");
-            data = d;
-        } else {
-            Uint16* d = nullptr;
-            if (element->getUint16Array(d).bad() || !d)
-                throw Error(path, "cannot read the pixel data");
-            data = reinterpret_cast<const std::uint8_t*>(d);
-        }
+        // The whole pixel data in memory, read by DCMTK when a frame first needs it.
+        const std::uint8_t* all = nullptr;
+        auto loaded = [&]() -> const std::uint8_t* {
+            if (all) return all;
+            if (bps == 1) {
+                Uint8* d = nullptr;
+                if (element->getUint8Array(d).bad() || !d)
+                    throw Error(path, "cannot read the pixel data");
+                all = d;
+            } else {
+                Uint16* d = nullptr;
+                if (element->getUint16Array(d).bad() || !d)
+                    throw Error(path, "cannot read the pixel data");
+                all = reinterpret_cast<const std::uint8_t*>(d);
+            }
+            return all;
+        };
         // DCMTK swaps 16-bit words to host order; 32-bit big-endian values then have their
         // two words in the wrong order.
         const bool swapWords = bps == 4 && DcmXfer(l.xfer).getByteOrder() == EBO_BigEndian;
+        // Samples already in host order may be read from the file straight into the caller's
+        // buffer (place), one frame at a time, without DCMTK's copy of the whole pixel data.
+        const bool hostOrder = DcmXfer(l.xfer).getByteOrder() == gLocalByteOrder && bps <= 2;
+        DcmFileCache cache;
         for (int f : frames) {
             DecodedFrame d;
             d.bytesPerSample = bps;
@@ -464,21 +496,34 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
             d.bitsStored = h.bitsStored;
             d.chromaSubsampled =
                 h.photometric == "YBR_FULL_422" || h.photometric == "YBR_PARTIAL_422";
-            if (h.bitsAllocated == 1) {
+            std::uint8_t* to = h.bitsAllocated != 1 && hostOrder && place
+                                   ? place(f, std::size_t(frameBytes))
+                                   : nullptr;
+            if (to) {
+                if (element
+                        ->getPartialValue(to, Uint32(std::uint64_t(f) * frameBytes),
+                                          Uint32(frameBytes), &cache)
+                        .bad())
+                    throw Error(path, "cannot read the pixel data");
+                d.view = to;
+                d.viewSize = std::size_t(frameBytes);
+            } else if (h.bitsAllocated == 1) {
+                const std::uint8_t* data = loaded();
                 d.bytes.resize(std::size_t(pixels));
                 const std::uint64_t bit0 = std::uint64_t(f) * pixels;
                 for (std::uint64_t p = 0; p < pixels; ++p) {
                     const std::uint64_t bit = bit0 + p;
                     d.bytes[std::size_t(p)] = (data[bit >> 3] >> (bit & 7)) & 1;
                 }
+            } else if (!swapWords) {
+                d.view = loaded() + std::size_t(f) * std::size_t(frameBytes);
+                d.viewSize = std::size_t(frameBytes);
             } else {
-                const std::uint8_t* src = data + std::size_t(f) * std::size_t(frameBytes);
+                const std::uint8_t* src = loaded() + std::size_t(f) * std::size_t(frameBytes);
                 d.bytes.assign(src, src + frameBytes);
-                if (swapWords) {
-                    for (std::size_t i = 0; i + 3 < d.bytes.size(); i += 4) {
-                        std::swap(d.bytes[i], d.bytes[i + 2]);
-                        std::swap(d.bytes[i + 1], d.bytes[i + 3]);
-                    }
+                for (std::size_t i = 0; i + 3 < d.bytes.size(); i += 4) {
+                    std::swap(d.bytes[i], d.bytes[i + 2]);
+                    std::swap(d.bytes[i + 1], d.bytes[i + 3]);
                 }
             }
             sink(f, d);
@@ -593,9 +638,12 @@ void decodeDicomFrames(const std::string& path, std::vector<int> frames, std::si
                 d.photometric = "YBR_FULL";
             }
         }
-        d.bytes.assign(buffer.begin(), buffer.begin() + std::ptrdiff_t(frameBytes));
-        if (h.bitsAllocated == 1)
+        if (h.bitsAllocated == 1) {
             d.bytes = unpackBits(buffer.data(), std::uint64_t(h.rows) * std::uint64_t(h.columns));
+        } else {
+            d.view = buffer.data();
+            d.viewSize = std::size_t(frameBytes);
+        }
         sink(f, d);
     }
 }

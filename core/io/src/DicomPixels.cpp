@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 
 #include "core/Error.h"
 
@@ -12,17 +14,18 @@ namespace {
 bool isInteger(double v) { return std::abs(v - std::round(v)) < 1e-6; }
 
 std::uint32_t rawSample(const DecodedFrame& d, std::size_t i) {
+    const std::uint8_t* p = d.data();
     switch (d.bytesPerSample) {
         case 1:
-            return d.bytes[i];
+            return p[i];
         case 2: {
             std::uint16_t v;
-            std::memcpy(&v, &d.bytes[i * 2], 2);
+            std::memcpy(&v, p + i * 2, 2);
             return v;
         }
         default: {
             std::uint32_t v;
-            std::memcpy(&v, &d.bytes[i * 4], 4);
+            std::memcpy(&v, p + i * 4, 4);
             return v;
         }
     }
@@ -81,29 +84,38 @@ ScalarType chooseDicomType(const std::vector<DicomFrame>& frames, const std::str
     return ScalarType::Float32;
 }
 
-void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
-                    const std::string& subject) {
-    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
-    if (h.bitsAllocated == 1) {
-        if (d.bytes.size() < n) throw Error(subject, "decoded frame is too short");
-        for (std::size_t i = 0; i < n; ++i) out[i] = float(d.bytes[i] * h.slope + h.intercept);
-        return;
+namespace {
+
+// How stored samples become values: BitsStored at HighBit (JPEG 2000 values at bit 0), the sign,
+// MONOCHROME1's inversion about the middle of the stored range, slope and intercept.
+struct SampleMap {
+    bool bitPlane = false;  // BitsAllocated 1: one byte per pixel, 0 or 1
+    int shift = 0;
+    std::uint32_t mask = 0;
+    int bits = 0;
+    bool isSigned = false;
+    bool invert = false;
+    double lo = 0.0, hi = 0.0;
+    double slope = 1.0, intercept = 0.0;
+
+    SampleMap(const DicomFrame& h, const DecodedFrame& d, std::size_t n, const std::string& subject)
+        : bitPlane(h.bitsAllocated == 1), slope(h.slope), intercept(h.intercept) {
+        const std::size_t need = bitPlane ? n : n * std::size_t(d.bytesPerSample);
+        if (d.size() < need) throw Error(subject, "decoded frame is too short");
+        if (bitPlane) return;
+        bits = std::clamp(d.bitsStored, 1, 32);
+        shift = d.bitsStored == h.bitsStored ? std::max(0, h.highBit + 1 - h.bitsStored) : 0;
+        mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
+        isSigned = h.pixelRepresentation == 1;
+        invert = h.photometric == "MONOCHROME1";
+        DicomFrame range = h;
+        range.bitsStored = bits;
+        storedRange(range, lo, hi);
     }
-    if (d.bytes.size() < n * std::size_t(d.bytesPerSample)) {
-        throw Error(subject, "decoded frame is too short");
-    }
-    const int bits = std::clamp(d.bitsStored, 1, 32);
-    // Stored bits sit at HighBit; JPEG 2000 values are already aligned at bit 0.
-    const int shift = d.bitsStored == h.bitsStored ? std::max(0, h.highBit + 1 - h.bitsStored) : 0;
-    const std::uint32_t mask = bits >= 32 ? 0xFFFFFFFFu : ((1u << bits) - 1u);
-    const bool isSigned = h.pixelRepresentation == 1;
-    const bool invert = h.photometric == "MONOCHROME1";
-    double lo, hi;
-    DicomFrame range = h;
-    range.bitsStored = bits;
-    storedRange(range, lo, hi);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t raw = (rawSample(d, i) >> shift) & mask;
+
+    // The stored value of a raw sample, before rescale.
+    double stored(std::uint32_t sample) const {
+        const std::uint32_t raw = (sample >> shift) & mask;
         double v;
         if (isSigned && bits < 32 && (raw >> (bits - 1)) & 1u) {
             v = double(raw) - std::ldexp(1.0, bits);
@@ -112,9 +124,138 @@ void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
         } else {
             v = double(raw);
         }
-        if (invert) v = lo + hi - v;
-        out[i] = float(v * h.slope + h.intercept);
+        return invert ? lo + hi - v : v;
     }
+    float value(std::uint32_t sample) const {
+        return float((bitPlane ? double(sample) : stored(sample)) * slope + intercept);
+    }
+
+    // Whether value() is exactly the integer arithmetic of integralValues (integer slope and
+    // intercept, every intermediate of it well inside I's range and float's exact integers).
+    template <typename I>
+    bool integral() const {
+        if (slope != std::round(slope) || intercept != std::round(intercept)) return false;
+        const double top = bitPlane ? 1.0 : std::max(std::abs(lo), std::abs(hi));
+        const double reach = top * std::abs(slope) + std::abs(intercept);
+        return bits < 32 && reach < 0.25 * double(std::numeric_limits<I>::max()) &&
+               reach < double(1 << 24);  // below 2^24 float holds the integer exactly
+    }
+};
+
+template <typename T>
+void storeValue(T* out, float v) {
+    if constexpr (std::is_same_v<T, float>) {
+        *out = v;
+    } else {
+        // As VolumeAssembler stores a float slice: rounded to the nearest, clamped to T.
+        constexpr double lo = double(std::numeric_limits<T>::lowest());
+        constexpr double hi = double(std::numeric_limits<T>::max());
+        *out = T(std::clamp(double(std::lround(v)), lo, hi));
+    }
+}
+
+template <typename S>
+S sampleAt(const std::uint8_t* bytes, std::size_t i) {
+    S s;
+    std::memcpy(&s, bytes + i * sizeof(S), sizeof(S));
+    return s;
+}
+
+// Values of n samples of type S into out (T), in integer arithmetic of type I (the narrowest
+// that holds them, so that the loop vectorizes over as many lanes as it can), one expression
+// without branches: the sign extended by (x ^ s) - s, MONOCHROME1's inversion folded into the
+// slope and intercept.
+template <typename S, typename T, typename I, bool InPlace>
+void integralValues(const SampleMap& m, const std::uint8_t* source, T* out, std::size_t n) {
+    // In place (samples and voxels of one size in one buffer): one pointer, so that the compiler
+    // sees each voxel replace its own sample and vectorizes without an overlap check.
+    const std::uint8_t* src = InPlace ? reinterpret_cast<const std::uint8_t*>(out) : source;
+    const auto shift = unsigned(m.bitPlane ? 0 : m.shift);
+    const auto mask = I(m.bitPlane ? 0xFFFFFFFFu : m.mask);
+    const I sign = m.isSigned && !m.bitPlane ? I(I(1) << (m.bits - 1)) : I(0);
+    const I flip = I(m.lo + m.hi);
+    const bool invert = m.invert && !m.bitPlane;
+    // (flip - v) * slope + intercept = v * -slope + (flip * slope + intercept)
+    const auto slope = I(invert ? -m.slope : m.slope);
+    const auto intercept = I(invert ? double(flip) * m.slope + m.intercept : m.intercept);
+    // T's range within I's (the values are within I's: integral<I>).
+    using Wide = std::int64_t;
+    const Wide tlo = std::is_same_v<T, float> ? std::numeric_limits<Wide>::lowest()
+                                              : Wide(std::numeric_limits<T>::lowest());
+    const Wide thi = std::is_same_v<T, float> ? std::numeric_limits<Wide>::max()
+                                              : Wide(std::numeric_limits<T>::max());
+    const I lo = I(std::max<Wide>(tlo, std::numeric_limits<I>::lowest()));
+    const I hi = I(std::min<Wide>(thi, std::numeric_limits<I>::max()));
+    for (std::size_t i = 0; i < n; ++i) {
+        const I v = I((I(I(sampleAt<S>(src, i) >> shift) & mask) ^ sign) - sign);
+        out[i] = T(std::clamp(I(v * slope + intercept), lo, hi));
+    }
+}
+
+// integralValues in the narrowest exact integer type; false where none is exact.
+template <typename S, typename T, bool InPlace>
+bool integralIfExact(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
+    if (m.integral<std::int16_t>()) {
+        integralValues<S, T, std::int16_t, InPlace>(m, bytes, out, n);
+    } else if (m.integral<std::int32_t>()) {
+        integralValues<S, T, std::int32_t, InPlace>(m, bytes, out, n);
+    } else if (m.integral<std::int64_t>()) {
+        integralValues<S, T, std::int64_t, InPlace>(m, bytes, out, n);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+template <typename S, typename T>
+void valuesOf(const SampleMap& m, const std::uint8_t* bytes, T* out, std::size_t n) {
+    if constexpr (sizeof(S) == sizeof(T)) {
+        if (static_cast<const void*>(bytes) == static_cast<const void*>(out) &&
+            integralIfExact<S, T, true>(m, bytes, out, n))
+            return;
+    }
+    if (integralIfExact<S, T, false>(m, bytes, out, n)) return;
+    // Voxel i is written after sample i is read: also in place when their sizes are equal.
+    for (std::size_t i = 0; i < n; ++i) storeValue(out + i, m.value(sampleAt<S>(bytes, i)));
+}
+
+template <typename T>
+void valuesOf(const SampleMap& m, const DecodedFrame& d, T* out, std::size_t n) {
+    if (m.bitPlane || d.bytesPerSample == 1) return valuesOf<std::uint8_t>(m, d.data(), out, n);
+    if (d.bytesPerSample == 2) return valuesOf<std::uint16_t>(m, d.data(), out, n);
+    return valuesOf<std::uint32_t>(m, d.data(), out, n);
+}
+
+}  // namespace
+
+void frameToScalars(const DicomFrame& h, const DecodedFrame& d, float* out,
+                    const std::string& subject) {
+    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
+    const SampleMap m(h, d, n, subject);
+    const std::uint8_t* bytes = d.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t sample = m.bitPlane ? bytes[i] : rawSample(d, i);
+        out[i] = m.value(sample);
+    }
+}
+
+void frameToVoxels(const DicomFrame& h, const DecodedFrame& d, ScalarType type, std::uint8_t* out,
+                   const std::string& subject) {
+    const std::size_t n = std::size_t(h.rows) * std::size_t(h.columns);
+    const SampleMap m(h, d, n, subject);
+    switch (type) {
+        case ScalarType::UInt8:
+            return valuesOf(m, d, out, n);
+        case ScalarType::Int16:
+            return valuesOf(m, d, reinterpret_cast<std::int16_t*>(out), n);
+        case ScalarType::UInt16:
+            return valuesOf(m, d, reinterpret_cast<std::uint16_t*>(out), n);
+        case ScalarType::Float32:
+            return valuesOf(m, d, reinterpret_cast<float*>(out), n);
+        case ScalarType::RGB8:
+            break;
+    }
+    throw Error(subject, "a colour frame has no scalar voxels");
 }
 
 void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
@@ -143,8 +284,7 @@ void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
     };
     if (d.chromaSubsampled) {
         // Y0 Y1 Cb Cr for each pair of pixels along a row.
-        if (d.bytes.size() < n * 2 * std::size_t(bps))
-            throw Error(subject, "decoded frame is too short");
+        if (d.size() < n * 2 * std::size_t(bps)) throw Error(subject, "decoded frame is too short");
         for (std::size_t r = 0; r < rows; ++r)
             for (std::size_t x = 0; x < w; ++x) {
                 const std::size_t pair = (r * w + x) / 2 * 4;
@@ -153,8 +293,7 @@ void frameToRgb(const DicomFrame& h, const DecodedFrame& d, std::uint8_t* out,
             }
         return;
     }
-    if (d.bytes.size() < n * 3 * std::size_t(bps))
-        throw Error(subject, "decoded frame is too short");
+    if (d.size() < n * 3 * std::size_t(bps)) throw Error(subject, "decoded frame is too short");
     for (std::size_t i = 0; i < n; ++i) {
         double c[3];
         for (int k = 0; k < 3; ++k) {
