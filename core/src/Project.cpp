@@ -207,7 +207,8 @@ Json documentJson(const Project& p, const std::string& projectFile) {
                                         {"maxCells", s.fluence.maxCells},
                                         {"averagedSweeps", s.fluence.averagedSweeps},
                                         {"coarseCellsAcross", s.fluence.coarseCellsAcross},
-                                        {"coarseIterations", s.fluence.coarseIterations}}},
+                                        {"coarseIterations", s.fluence.coarseIterations},
+                                        {"surfaceGain", s.fluence.surfaceGain}}},
                        {"pathTrace", Json{{"samplesPerPixel", pt.samplesPerPixel},
                                           {"seed", pt.seed},
                                           {"maxDepth", pt.maxDepth},
@@ -512,6 +513,7 @@ void readRender(ProjectJsonReader r, RenderSettings& s, PathTraceSettings& pt) {
         int(fl.integer("coarseCellsAcross", s.fluence.coarseCellsAcross, 0, 1024));
     s.fluence.coarseIterations =
         int(fl.integer("coarseIterations", s.fluence.coarseIterations, 1, 1000));
+    s.fluence.surfaceGain = fl.boolean("surfaceGain", s.fluence.surfaceGain);
     fl.finish();
     ProjectJsonReader p = r.object("pathTrace");
     pt.samplesPerPixel = int(p.integer("samplesPerPixel", pt.samplesPerPixel, 1, 1 << 20));

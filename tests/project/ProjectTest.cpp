@@ -641,7 +641,7 @@ constexpr std::size_t fieldCount() {
 TEST(ProjectModel, EveryFieldOfTheSavedStructsIsKnown) {
     EXPECT_EQ(fieldCount<RenderSettings>(), 16u) << "RenderSettings";
     EXPECT_EQ(fieldCount<LightVolumeOptions>(), 3u) << "LightVolumeOptions";
-    EXPECT_EQ(fieldCount<FluenceSettings>(), 5u) << "FluenceSettings";
+    EXPECT_EQ(fieldCount<FluenceSettings>(), 6u) << "FluenceSettings";
     EXPECT_EQ(fieldCount<Clipping>(), 6u) << "Clipping";
     EXPECT_EQ(fieldCount<Material>(), 10u) << "Material";
     EXPECT_EQ(fieldCount<TemplateSettings>(), 5u) << "TemplateSettings";

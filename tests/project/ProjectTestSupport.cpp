@@ -97,7 +97,7 @@ Project everySettingProject(const std::string& dataDir, bool createFiles) {
     s.templateBoundaries = false;
     s.multipleScattering = false;
     s.lightVolume = {4, false, 5};
-    s.fluence = {1.5, 4096, 2, 12, 5};
+    s.fluence = {1.5, 4096, 2, 12, 5, false};
     s.clipping.cropEnabled = true;
     s.clipping.cropMin = {-50.0, -std::numeric_limits<double>::infinity(), -10.5};
     s.clipping.cropMax = {60.0, 70.0, std::numeric_limits<double>::infinity()};

@@ -17,8 +17,8 @@ struct FluenceSettings {
     /// this many iterations, no averaged sweeps, no first-flight scaling (0: no coarse level).
     int coarseCellsAcross = 24;
     int coarseIterations = 3;
-    /// FluencePlan::surfaceGainFor on cells thicker than a mean free path (a diagnostic switch for
-    /// the probe; projects do not store it).
+    /// FluencePlan::surfaceGainFor on cells thicker than a mean free path (off: the cell mean, as
+    /// before; the probe's `sgain=0` compares the two).
     bool surfaceGain = true;
     bool operator==(const FluenceSettings&) const = default;
 };
