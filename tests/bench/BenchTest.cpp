@@ -21,6 +21,7 @@
 #include "bench/FrameTiming.h"
 #include "bench/ParetoPlot.h"
 #include "bench/ReferenceCache.h"
+#include "bench/ReportWriter.h"
 #include "bench/ResultTable.h"
 #include "core/Image.h"
 #include "support/TestSupport.h"
@@ -349,6 +350,47 @@ TEST(BenchCli, BadArgumentsGiveOneLineAndExitTwo) {
         EXPECT_EQ(r.exitCode, 2) << args << ": " << r.output;
         EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     }
+}
+
+// The fluence's goals (issue 15): met only when every part holds, each part able to fail it.
+TEST(BenchGoals, TheFluenceGoalsJudgeEveryPart) {
+    auto row = [](const char* method, double rmse, double ssim, double fit, double rmseFit,
+                  double ratio) {
+        bench::ResultRow r;
+        r.scene = "s";
+        r.group = "main";
+        r.method = method;
+        r.settings = "default";
+        r.rmse = rmse;
+        r.ssim = ssim;
+        r.exposureFit = fit;
+        r.rmseFit = rmseFit;
+        r.ratioToUnlit = ratio;
+        return r;
+    };
+    auto judge = [&](double rmse, double ssim, double fit, double ratio) {
+        bench::BenchReport report;
+        report.scenes.push_back({});
+        report.scenes.back().id = "s";
+        report.table.add(row("phong", 0.2, 0.8, 1.0, 0.1, 1.2));
+        report.table.add(row("shadow", 0.2, 0.8, 1.0, 0.05, 2.5));
+        report.table.add(row("fluence", rmse, ssim, fit, rmse, ratio));
+        std::map<std::string, bool> met;
+        for (const bench::GoalResult& g : bench::ReportWriter::goals(report)) {
+            if (g.goal.rfind("fluence:", 0) == 0) met["accuracy"] = g.met;
+            if (g.goal.find("(fluence)") != std::string::npos) met["motion"] = g.met;
+        }
+        EXPECT_EQ(met.size(), 2u);
+        return met;
+    };
+    EXPECT_TRUE(judge(0.04, 0.96, 1.05, 1.2)["accuracy"]);
+    EXPECT_TRUE(judge(0.04, 0.96, 1.05, 1.2)["motion"]);
+    EXPECT_FALSE(judge(0.11, 0.96, 1.05, 1.2)["accuracy"]) << "RMSE over phong / 2";
+    EXPECT_FALSE(judge(0.04, 0.94, 1.05, 1.2)["accuracy"]) << "SSIM under 0.95";
+    EXPECT_FALSE(judge(0.04, 0.96, 1.12, 1.2)["accuracy"]) << "too dark: a gain over 1.1";
+    EXPECT_FALSE(judge(0.04, 0.96, 0.88, 1.2)["accuracy"]) << "too bright";
+    EXPECT_FALSE(judge(0.06, 0.96, 1.05, 1.2)["accuracy"]) << "worse than shadow's fitted RMSE";
+    EXPECT_FALSE(judge(0.04, 0.96, 1.05, 1.3)["motion"]);
 }
 
 TEST(ParetoFront, KeepsOnlyPointsNothingBeats) {

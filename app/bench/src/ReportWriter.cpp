@@ -14,6 +14,8 @@ namespace {
 constexpr double kAccuracyFactor = 2.0;        // templates' RMSE at most phong's / 2
 constexpr double kSsimGoal = 0.95;             // and SSIM at least this
 constexpr double kMotionRatioGoal = 1.25;      // camera moves with scattering, x unlit
+constexpr double kExposureFitLow = 0.9;        // brightness right without fitting: the
+constexpr double kExposureFitHigh = 1.1;       // least-squares gain within these
 constexpr double kRegenerationMsGoal = 1.0;    // 4 materials x 8 templates
 constexpr double kPaperBytes = 7680.0;         // the paper's 4 x 8 templates
 constexpr double kEqualErrorTolerance = 0.02;  // packed within 2 % of float's RMSE
@@ -87,6 +89,31 @@ std::vector<GoalResult> ReportWriter::goals(const BenchReport& r) {
                      f(p->rmse) + " / " + f(c->rmse) + "), SSIM " + f(c->ssim);
         g.met = c->rmse * kAccuracyFactor <= p->rmse && c->ssim >= kSsimGoal;
         out.push_back(g);
+    }
+    // The solved fluence (issue 15): accurate without fitting, and cheap to move.
+    for (const SceneSummary& s : r.scenes) {
+        const ResultRow* fl = find(r, s.id, "fluence", "default", "main");
+        const ResultRow* p = find(r, s.id, "phong", "default", "main");
+        const ResultRow* sh = find(r, s.id, "shadow", "default", "main");
+        if (!fl || !p) continue;
+        GoalResult g;
+        g.goal = "fluence: RMSE <= phong / 2, SSIM >= 0.95, exposure fit within 0.9-1.1, raw RMSE "
+                 "<= shadow's fitted RMSE";
+        g.scene = s.id;
+        g.measured = "phong/fluence RMSE " + f(p->rmse / fl->rmse) + "x (" + f(p->rmse) + " / " +
+                     f(fl->rmse) + "), SSIM " + f(fl->ssim) + ", exposure fit " +
+                     f(fl->exposureFit) +
+                     (sh ? ", shadow fitted RMSE " + f(sh->rmseFit) : std::string());
+        g.met = fl->rmse * kAccuracyFactor <= p->rmse && fl->ssim >= kSsimGoal &&
+                fl->exposureFit >= kExposureFitLow && fl->exposureFit <= kExposureFitHigh &&
+                (!sh || fl->rmse <= sh->rmseFit);
+        out.push_back(g);
+        GoalResult m;
+        m.goal = "camera moves with scattering (fluence) <= 1.25x unlit";
+        m.scene = s.id;
+        m.measured = "fluence " + f(fl->ratioToUnlit) + "x";
+        m.met = fl->ratioToUnlit <= kMotionRatioGoal;
+        out.push_back(m);
     }
     for (const SceneSummary& s : r.scenes) {
         GoalResult g;
