@@ -29,6 +29,7 @@ add_executable(core_tests
     core/LightVolumeTest.cpp
     core/MaterialFromPointTest.cpp
     core/MeasurementsTest.cpp
+    core/ParallelTest.cpp
     core/PathTracerTest.cpp
     core/PhantomTest.cpp
     core/PreparedFluenceTest.cpp

@@ -81,14 +81,18 @@ private:
                 wake_.wait(lock, [&] { return !queue_.empty(); });
                 // Jobs whose indices are all taken or whose helpers are complete leave the queue.
                 while (!queue_.empty()) {
-                    Job& front = *queue_.front();
-                    std::lock_guard<std::mutex> jobLock(front.mutex);
-                    if (front.next.load() >= front.count || front.helpers >= front.helpersWanted) {
+                    // A reference of our own, declared before the lock: popping may drop the
+                    // last other one (the caller has returned), and the job's mutex must outlive
+                    // the lock on it.
+                    const std::shared_ptr<Job> front = queue_.front();
+                    std::lock_guard<std::mutex> jobLock(front->mutex);
+                    if (front->next.load() >= front->count ||
+                        front->helpers >= front->helpersWanted) {
                         queue_.pop_front();
                         continue;
                     }
-                    ++front.helpers;
-                    job = queue_.front();
+                    ++front->helpers;
+                    job = front;
                     break;
                 }
             }
