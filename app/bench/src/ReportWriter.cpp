@@ -97,8 +97,9 @@ std::vector<GoalResult> ReportWriter::goals(const BenchReport& r) {
         const ResultRow* sh = find(r, s.id, "shadow", "default", "main");
         if (!fl || !p) continue;
         GoalResult g;
-        g.goal = "fluence: RMSE <= phong / 2, SSIM >= 0.95, exposure fit within 0.9-1.1, raw RMSE "
-                 "<= shadow's fitted RMSE";
+        g.goal =
+            "fluence: RMSE <= phong / 2, SSIM >= 0.95, exposure fit within 0.9-1.1, raw RMSE "
+            "<= shadow's fitted RMSE";
         g.scene = s.id;
         g.measured = "phong/fluence RMSE " + f(p->rmse / fl->rmse) + "x (" + f(p->rmse) + " / " +
                      f(fl->rmse) + "), SSIM " + f(fl->ssim) + ", exposure fit " +
