@@ -6,6 +6,7 @@
 # .frag, .comp) include the .glsl files with `#include "name"` (ShaderSource.h).
 set(DIAPHANE_SHADER_FILES
     camera.glsl
+    cells.glsl
     chandrasekhar.glsl
     classification.glsl
     clipping.glsl

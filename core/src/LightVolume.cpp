@@ -239,10 +239,13 @@ bool LightVolume::matches(const RenderSettings& s, int downsample) const {
     if (!built_) return false;
     LightVolumeOptions want = s.lightVolume;
     want.downsample = downsample;
-    const RenderSettings& o = builtWith_;
-    return options_ == want && o.thinPartMultiple == s.thinPartMultiple &&
-           o.packedTemplates == s.packedTemplates && o.templateBoundaries == s.templateBoundaries &&
-           o.multipleScattering == s.multipleScattering;
+    return options_ == want && sameEstimateSettings(builtWith_, s);
+}
+
+bool LightVolume::sameEstimateSettings(const RenderSettings& a, const RenderSettings& b) {
+    return a.thinPartMultiple == b.thinPartMultiple && a.packedTemplates == b.packedTemplates &&
+           a.templateBoundaries == b.templateBoundaries &&
+           a.multipleScattering == b.multipleScattering;
 }
 
 LightVolumeStats LightVolume::build(const Classification& classification,

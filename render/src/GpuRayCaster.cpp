@@ -206,20 +206,13 @@ struct GpuRayCaster::Impl {
         checkErrors("uploading the light volume");
     }
 
-    // The template switches the light volume's estimate reads (not the camera's).
-    static bool sameTemplateSettings(const RenderSettings& a, const RenderSettings& b) {
-        return a.thinPartMultiple == b.thinPartMultiple && a.packedTemplates == b.packedTemplates &&
-               a.templateBoundaries == b.templateBoundaries &&
-               a.multipleScattering == b.multipleScattering;
-    }
-
     bool gpuLightVolumeCurrent(const PreparedScene& p, const RenderSettings& settings) const {
         const PreparedScene::Serials& now = p.serials();
         return gpuLit.valid && gpuLit.serials.volume == now.volume &&
                gpuLit.serials.classification == now.classification &&
                gpuLit.serials.templates == now.templates &&
                gpuLit.serials.lighting == now.lighting && gpuLit.options == settings.lightVolume &&
-               sameTemplateSettings(gpuLit.templateSettings, settings);
+               LightVolume::sameEstimateSettings(gpuLit.templateSettings, settings);
     }
 
     void buildLightVolume(const PreparedScene& p, const RenderSettings& settings) {

@@ -6,6 +6,7 @@
 // by one voxel, and F = S_c / albedo per channel. With global shadow the photons are weighed by
 // the transmittance grid of transmittance_sweep.comp (compiled with DIAPHANE_SHADOW_GRID, the
 // grid on texture unit 22, binding::kShadowGrid), no read-back; without, by the occlusion march.
+#include "cells.glsl"
 #include "shade.glsl"
 #include "templates.glsl"
 
@@ -75,7 +76,7 @@ void main() {
         return;
     }
     Sample s;
-    s.voxel = min(vec3(c) * float(ds) + 0.5 * float(ds - 1), vec3(uDims.xyz - 1));
+    s.voxel = cellCentre(c, ds);
     s.world = (uWorldFromVoxel * vec4(s.voxel, 1.0)).xyz;
     s.toEye = vec3(0.0, 0.0, 1.0);
     s.albedo = bestOptics.color * color(vec3(best));

@@ -9,6 +9,7 @@
 // tube that comes from beyond a side face bringing the unattenuated 1, through the optical
 // depth of the segment between them at 2 * uSweep.w midpoints. A point light takes one shadow
 // ray per cell (shadow.glsl), in one dispatch.
+#include "cells.glsl"
 #include "shadow.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
@@ -21,14 +22,9 @@ layout(location = 4) uniform ivec4 uSweep;  // x: axis (-1: point light), y: sli
 layout(location = 5) uniform vec4 uToLight;  // xyz: voxels per mm toward the light, w: step mm
 layout(location = 6) uniform float uReferenceStepMm;  // the point light's shadow-ray step
 
-vec3 cellCentre(ivec3 c) {
-    const float cs = float(uGrid.w);
-    return min(vec3(c) * cs + 0.5 * (cs - 1.0), vec3(uDims.xyz - 1));
-}
-
 float sweptCell(ivec3 c, int axis) {
     const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-    const vec3 p = cellCentre(c);
+    const vec3 p = cellCentre(c, uGrid.w);
     const vec3 dv = uToLight.xyz;
     const float stepMm = uToLight.w;
     float t0, t1;
@@ -81,7 +77,7 @@ void main() {
     if (axis < 0) {
         c = ivec3(gl_GlobalInvocationID);
         if (any(greaterThanEqual(c, uGrid.xyz))) return;
-        const vec3 world = (uWorldFromVoxel * vec4(cellCentre(c), 1.0)).xyz;
+        const vec3 world = (uWorldFromVoxel * vec4(cellCentre(c, uGrid.w), 1.0)).xyz;
         imageStore(uTransmittance, c, vec4(transmittanceToLight(world, 0, uReferenceStepMm)));
         return;
     }

@@ -79,6 +79,9 @@ public:
     /// Whether the cells hold the estimate these settings ask for at this resolution: the same
     /// options and every render setting the template estimate reads (not the camera's).
     bool matches(const RenderSettings& settings, int downsample) const;
+    /// Whether two settings agree on every render setting the template estimate reads besides
+    /// the light-volume options (the GPU's light volume is rebuilt by this rule too).
+    static bool sameEstimateSettings(const RenderSettings& a, const RenderSettings& b);
     /// Memory of the cached estimate (and transmittance grids), bytes.
     std::size_t bytes() const;
     bool valid() const { return built_; }
